@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// How a sift command plugs into the program. Each command lives in one file of
+// cli/src/commands/ and registers itself at static-initialisation time:
+//
+//   namespace {
+//   void setup(CLI::App& app, sift::cli::Globals& g) {
+//     auto* cmd = app.add_subcommand("info", "Describe a signal file");
+//     ... options ...
+//     cmd->callback([=, &g] { ... });   // throw sift::cli::InputError on bad input
+//   }
+//   const sift::cli::Registrar reg{"info", 10, &setup};
+//   }
+//
+// `order` sorts the commands in `sift --help` (10s: I/O, 20s: fft, 30s: hht, 40s: sim,
+// 50s: plots, 90s: bench).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace sift::cli {
+
+/// Options every command sees (set on the top-level app).
+struct Globals {
+  bool quiet = false;          ///< --quiet: no progress bars, no chatter on stderr
+  std::string command_line;    ///< argv joined, recorded in output headers
+};
+
+using SetupFn = void (*)(CLI::App& app, Globals& globals);
+
+struct CommandEntry {
+  const char* name;
+  int order;
+  SetupFn setup;
+};
+
+/// All registered commands, sorted by (order, name) when read.
+std::vector<CommandEntry>& command_registry();
+
+struct Registrar {
+  Registrar(const char* name, int order, SetupFn setup);
+};
+
+}  // namespace sift::cli

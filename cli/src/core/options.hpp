@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Option groups shared by the commands, so that every command reads its input and writes its
+// output the same way.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "core/command.hpp"
+#include "io/signal.hpp"
+#include "io/writers.hpp"
+
+namespace sift::cli {
+
+/// IN plus --fs, --channel, --allow-nonfinite.
+struct InputArgs {
+  std::string path;
+  std::optional<double> sample_rate;
+  std::string channel;
+  bool allow_nonfinite = false;
+};
+
+/// Adds the positional IN and the input options to `cmd`.
+void add_input_options(CLI::App* cmd, InputArgs& args);
+/// Reads and selects the channel; throws InputError with a clear message.
+[[nodiscard]] Channel load_input(const InputArgs& args);
+
+/// The provenance of the running command: the command line and the value of every option of
+/// `cmd` (defaults included).
+[[nodiscard]] Provenance provenance(const CLI::App* cmd, const Globals& g);
+
+/// Parses "LO:HI" (either side may be empty: ":500", "20:") into a band in Hz; throws
+/// InputError naming the option when malformed or LO >= HI.
+struct Band {
+  double lo = 0.0;
+  double hi = 0.0;  ///< 0 = no upper limit
+};
+[[nodiscard]] Band parse_band(const std::string& text, const std::string& option);
+
+}  // namespace sift::cli

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The sift program: parses the command line with CLI11 and runs one registered command.
+// Exit codes: 0 success, 1 computation failed, 2 usage or input error.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstring>
+#include <exception>
+#include <stdexcept>
+#include <string>
+
+#include "core/command.hpp"
+#include "core/errors.hpp"
+
+int main(int argc, char** argv) {
+  using namespace sift::cli;
+  Globals globals;
+  for (int i = 0; i < argc; ++i) {
+    if (i > 0) globals.command_line += ' ';
+    globals.command_line += argv[i];
+  }
+
+  CLI::App app{
+      "Sift: time-frequency analysis of vibration signals.\n"
+      "EMD/EEMD/CEEMDAN/ICEEMDAN and the Hilbert-Huang transform, STFT spectrograms, and a\n"
+      "torsional powertrain simulator (dual-clutch transmission) that feeds them.\n"
+      "Run 'sift COMMAND --help' for the options of a command.",
+      "sift"};
+  app.set_version_flag("-V,--version", std::string("sift ") + SIFT_VERSION);
+  app.add_flag("-q,--quiet", globals.quiet, "No progress bars or notes on stderr");
+  app.require_subcommand(1);
+  app.fallthrough();  // --quiet may come after the command name
+
+  auto commands = command_registry();
+  std::sort(commands.begin(), commands.end(), [](const CommandEntry& a, const CommandEntry& b) {
+    return a.order != b.order ? a.order < b.order : std::strcmp(a.name, b.name) < 0;
+  });
+  for (const auto& c : commands) c.setup(app, globals);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11's own codes run from 100 upwards; usage errors are 2 here, help/version are 0.
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitUsage;
+  } catch (const InputError& e) {
+    fmt::print(stderr, "sift: {}\n", e.what());
+    return kExitUsage;
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "sift: {}\n", e.what());
+    return kExitUsage;
+  } catch (const ComputeError& e) {
+    fmt::print(stderr, "sift: {}\n", e.what());
+    return kExitCompute;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "sift: out of memory; try a shorter signal or coarser parameters\n");
+    return kExitCompute;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "sift: {}\n", e.what());
+    return kExitCompute;
+  }
+  return kExitOk;
+}

@@ -1,0 +1,2 @@
+// Fixture: fft must not include hht.
+#include "sift/hht/emd.hpp"

@@ -1,0 +1,2 @@
+// Fixture: a public header must not include SUNDIALS.
+#include <cvode/cvode.h>
