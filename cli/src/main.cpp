@@ -4,8 +4,6 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
-#include <cstring>
 #include <exception>
 #include <stdexcept>
 #include <string>
@@ -32,11 +30,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();  // --quiet may come after the command name
 
-  auto commands = command_registry();
-  std::sort(commands.begin(), commands.end(), [](const CommandEntry& a, const CommandEntry& b) {
-    return a.order != b.order ? a.order < b.order : std::strcmp(a.name, b.name) < 0;
-  });
-  for (const auto& c : commands) c.setup(app, globals);
+  for (const auto& c : sorted(command_registry())) c.setup(app, globals);
 
   try {
     app.parse(argc, argv);

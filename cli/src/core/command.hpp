@@ -42,4 +42,16 @@ struct Registrar {
   Registrar(const char* name, int order, SetupFn setup);
 };
 
+/// `sift bench NAME` sub-commands register the same way, on the `bench` command's App:
+///   const sift::cli::BenchRegistrar reg{"stft", 20, &setup_bench_stft};
+/// where setup_bench_stft(CLI::App& bench, Globals&) calls bench.add_subcommand("stft", ...).
+std::vector<CommandEntry>& bench_registry();
+
+struct BenchRegistrar {
+  BenchRegistrar(const char* name, int order, SetupFn setup);
+};
+
+/// Sorted copy of a registry, by (order, name).
+[[nodiscard]] std::vector<CommandEntry> sorted(std::vector<CommandEntry> entries);
+
 }  // namespace sift::cli
