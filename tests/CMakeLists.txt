@@ -37,6 +37,7 @@ if(SIFT_BUILD_CLI)
   if(TARGET cli_tests)
     add_dependencies(cli_tests sift)
     target_compile_definitions(cli_tests PRIVATE SIFT_EXE="$<TARGET_FILE:sift>")
+    target_link_libraries(cli_tests PRIVATE PkgConfig::SNDFILE)
   endif()
 endif()
 

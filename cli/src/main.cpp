@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
       "sift"};
   app.set_version_flag("-V,--version", std::string("sift ") + SIFT_VERSION);
   app.add_flag("-q,--quiet", globals.quiet, "No progress bars or notes on stderr");
+  app.option_defaults()->always_capture_default();  // provenance records every default
   app.require_subcommand(1);
   app.fallthrough();  // --quiet may come after the command name
 

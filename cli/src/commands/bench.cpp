@@ -7,8 +7,7 @@ namespace {
 
 void setup(CLI::App& app, sift::cli::Globals& g) {
   auto* bench = app.add_subcommand(
-      "bench",
-      "Measure speed: ratios to FFTW measured in the same run (see docs/performance.md)");
+      "bench", "Measure speed: ratios to FFTW measured in the same run (see docs/performance.md)");
   bench->require_subcommand(1);
   for (const auto& b : sift::cli::sorted(sift::cli::bench_registry())) b.setup(*bench, g);
 }

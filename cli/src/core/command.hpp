@@ -23,8 +23,8 @@ namespace sift::cli {
 
 /// Options every command sees (set on the top-level app).
 struct Globals {
-  bool quiet = false;          ///< --quiet: no progress bars, no chatter on stderr
-  std::string command_line;    ///< argv joined, recorded in output headers
+  bool quiet = false;        ///< --quiet: no progress bars, no chatter on stderr
+  std::string command_line;  ///< argv joined, recorded in output headers
 };
 
 using SetupFn = void (*)(CLI::App& app, Globals& globals);

@@ -19,8 +19,8 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
   ~Progress();  ///< finishes the line if it was drawn
 
-  void update(std::size_t done);   ///< absolute count
-  void advance(std::size_t n = 1); ///< relative count
+  void update(std::size_t done);    ///< absolute count
+  void advance(std::size_t n = 1);  ///< relative count
   void finish();
 
   /// True when bars should be drawn: stderr is a TTY and quiet is false.

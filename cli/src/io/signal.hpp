@@ -14,13 +14,13 @@ namespace sift::cli {
 
 /// A multi-channel signal as read from a file: double samples, channel-major.
 struct Signal {
-  std::string path;                            ///< where it came from
-  std::string format;                          ///< e.g. "WAV (PCM_16)", "FLAC (PCM_24)", "CSV"
-  double sample_rate = 0.0;                    ///< Hz, > 0
-  std::vector<std::string> channel_names;      ///< "ch1", ... for audio; header names for CSV
-  std::vector<std::vector<double>> channels;   ///< channels[c][i]: sample i of channel c
-  std::map<std::string, std::string> metadata; ///< title, comment, artist, ... (audio strings)
-  std::optional<double> start_time;            ///< time of the first sample (CSV time column)
+  std::string path;                             ///< where it came from
+  std::string format;                           ///< e.g. "WAV (PCM_16)", "FLAC (PCM_24)", "CSV"
+  double sample_rate = 0.0;                     ///< Hz, > 0
+  std::vector<std::string> channel_names;       ///< "ch1", ... for audio; header names for CSV
+  std::vector<std::vector<double>> channels;    ///< channels[c][i]: sample i of channel c
+  std::map<std::string, std::string> metadata;  ///< title, comment, artist, ... (audio strings)
+  std::optional<double> start_time;             ///< time of the first sample (CSV time column)
 
   [[nodiscard]] std::size_t frames() const noexcept {
     return channels.empty() ? 0 : channels.front().size();
