@@ -51,6 +51,10 @@ if(SIFT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+if(SIFT_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
+
 if(SIFT_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()

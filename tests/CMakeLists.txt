@@ -54,6 +54,3 @@ set_tests_properties(IncludeDirectionCatchesViolation PROPERTIES
 if(SIFT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
-if(SIFT_BUILD_FUZZERS)
-  add_subdirectory(fuzz)
-endif()

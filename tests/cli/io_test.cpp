@@ -175,6 +175,30 @@ TEST(NpyIo, ReadsCOrderAndOtherDtypes) {
               HasSubstr("truncated"));
 }
 
+// Regression: fuzz_npy found that a dtype width of 100 digits made std::stoi throw
+// std::out_of_range (not an InputError), aborting the program; and a shape whose product
+// overflows size_t must be refused before any allocation.
+TEST(NpyIo, FuzzFoundHugeDtypeWidthAndShapeAreInputErrors) {
+  auto npy_with_header = [](std::string dict) {
+    std::string bytes = std::string("\x93NUMPY\x01\x00", 8);
+    bytes += static_cast<char>(dict.size() & 0xFF);
+    bytes += static_cast<char>(dict.size() >> 8);
+    return bytes + dict + std::string(64, '\0');
+  };
+  const std::string wide = npy_with_header("{'descr': '<f" + std::string(90, '4') +
+                                           "8', 'fortran_order': False, 'shape': (2,), }");
+  EXPECT_THAT(input_error_of([&] { (void)sift::cli::parse_npy(wide, "wide.npy"); }),
+              HasSubstr("wide.npy: not a usable NPY file"));
+  const std::string huge = npy_with_header(
+      "{'descr': '<f8', 'fortran_order': False, 'shape': (4294967296, 4294967296), }");
+  EXPECT_THAT(input_error_of([&] { (void)sift::cli::parse_npy(huge, "huge.npy"); }),
+              HasSubstr("shape too large"));
+  const std::string digits = npy_with_header(
+      "{'descr': '<f8', 'fortran_order': False, 'shape': (99999999999999999999999,), }");
+  EXPECT_THAT(input_error_of([&] { (void)sift::cli::parse_npy(digits, "digits.npy"); }),
+              HasSubstr("bad shape"));
+}
+
 struct AudioCase {
   const char* ext;
   sift::cli::AudioEncoding enc;

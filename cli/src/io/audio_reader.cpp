@@ -5,7 +5,10 @@
 #include <fmt/core.h>
 #include <sndfile.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string_view>
 #include <utility>
@@ -58,13 +61,11 @@ void check_truncation(SNDFILE* file, const std::string& path, std::size_t frames
 
 }  // namespace
 
-Signal read_audio(const std::string& path, const ReadOptions& opts) {
-  check_readable(path);
-  SF_INFO info{};
-  SndfilePtr file(sf_open(path.c_str(), SFM_READ, &info));
-  if (!file) {
-    throw InputError(fmt::format("{}: not a readable audio file ({})", path, sf_strerror(nullptr)));
-  }
+namespace {
+
+/// Everything after sf_open: shared by the file and the in-memory readers.
+Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
+                   const ReadOptions& opts) {
   if (info.channels <= 0 || info.samplerate <= 0) {
     throw InputError(
         fmt::format("{}: header gives {} channels at {} Hz", path, info.channels, info.samplerate));
@@ -74,23 +75,26 @@ Signal read_audio(const std::string& path, const ReadOptions& opts) {
     throw InputError(fmt::format("{}: --fs {} Hz disagrees with the file's {} Hz; drop --fs", path,
                                  *opts.sample_rate, info.samplerate));
   }
-
   const auto channels = static_cast<std::size_t>(info.channels);
   const auto frames = static_cast<std::size_t>(info.frames);
+  if (channels > 4096) {
+    throw InputError(fmt::format("{}: {} channels is more than Sift handles", path, channels));
+  }
   Signal s;
   s.path = path;
   s.format = format_name(info.format);
   s.sample_rate = static_cast<double>(info.samplerate);
   s.channels.assign(channels, {});
-  for (auto& c : s.channels) c.reserve(frames);
   for (std::size_t c = 0; c < channels; ++c) s.channel_names.push_back(fmt::format("ch{}", c + 1));
 
+  // Read in blocks; reserve only up to what a block-wise read has shown to exist, so that a
+  // corrupt header promising 2^60 frames cannot make us allocate before reading.
   constexpr std::size_t kBlock = 1 << 16;
+  for (auto& c : s.channels) c.reserve(std::min(frames, kBlock * 16));
   std::vector<double> block(kBlock * channels);
   std::size_t total = 0;
   while (true) {
-    const sf_count_t got =
-        sf_readf_double(file.get(), block.data(), static_cast<sf_count_t>(kBlock));
+    const sf_count_t got = sf_readf_double(file, block.data(), static_cast<sf_count_t>(kBlock));
     if (got <= 0) break;
     const auto n = static_cast<std::size_t>(got);
     for (std::size_t i = 0; i < n; ++i) {
@@ -98,9 +102,9 @@ Signal read_audio(const std::string& path, const ReadOptions& opts) {
     }
     total += n;
   }
-  if (sf_error(file.get()) != SF_ERR_NO_ERROR) {
+  if (sf_error(file) != SF_ERR_NO_ERROR) {
     throw InputError(
-        fmt::format("{}: read failed after {} frames: {}", path, total, sf_strerror(file.get())));
+        fmt::format("{}: read failed after {} frames: {}", path, total, sf_strerror(file)));
   }
   if (total < frames) {
     throw InputError(
@@ -111,17 +115,68 @@ Signal read_audio(const std::string& path, const ReadOptions& opts) {
   // A data chunk that runs past the end of the file: libsndfile shortens `frames` to what is
   // there and notes "data : N (should be M)" in its log. Container sizes (RIFF/FORM/RF64) are
   // often wrong in harmless ways and are not held against the file; audio chunks are.
-  check_truncation(file.get(), path, total);
+  check_truncation(file, path, total);
   static constexpr std::pair<int, const char*> kStrings[] = {
       {SF_STR_TITLE, "title"},       {SF_STR_COMMENT, "comment"}, {SF_STR_ARTIST, "artist"},
       {SF_STR_SOFTWARE, "software"}, {SF_STR_DATE, "date"},       {SF_STR_COPYRIGHT, "copyright"},
       {SF_STR_ALBUM, "album"},       {SF_STR_LICENSE, "license"}, {SF_STR_GENRE, "genre"}};
   for (const auto& [id, key] : kStrings) {
-    if (const char* v = sf_get_string(file.get(), id); v != nullptr && *v != '\0') {
-      s.metadata[key] = v;
-    }
+    if (const char* v = sf_get_string(file, id); v != nullptr && *v != '\0') s.metadata[key] = v;
   }
   return s;
+}
+
+/// libsndfile virtual I/O over a byte string.
+struct MemoryFile {
+  const std::string* bytes;
+  sf_count_t pos = 0;
+};
+
+sf_count_t mem_length(void* user) {
+  return static_cast<sf_count_t>(static_cast<MemoryFile*>(user)->bytes->size());
+}
+sf_count_t mem_seek(sf_count_t offset, int whence, void* user) {
+  auto* m = static_cast<MemoryFile*>(user);
+  const auto size = static_cast<sf_count_t>(m->bytes->size());
+  sf_count_t target = offset;
+  if (whence == SEEK_CUR) target = m->pos + offset;
+  if (whence == SEEK_END) target = size + offset;
+  if (target < 0 || target > size) return -1;
+  m->pos = target;
+  return m->pos;
+}
+sf_count_t mem_read(void* ptr, sf_count_t count, void* user) {
+  auto* m = static_cast<MemoryFile*>(user);
+  const auto size = static_cast<sf_count_t>(m->bytes->size());
+  const sf_count_t n = std::max<sf_count_t>(0, std::min(count, size - m->pos));
+  std::memcpy(ptr, m->bytes->data() + m->pos, static_cast<std::size_t>(n));
+  m->pos += n;
+  return n;
+}
+sf_count_t mem_write(const void*, sf_count_t, void*) { return 0; }
+sf_count_t mem_tell(void* user) { return static_cast<MemoryFile*>(user)->pos; }
+
+}  // namespace
+
+Signal read_audio(const std::string& path, const ReadOptions& opts) {
+  check_readable(path);
+  SF_INFO info{};
+  SndfilePtr file(sf_open(path.c_str(), SFM_READ, &info));
+  if (!file) {
+    throw InputError(fmt::format("{}: not a readable audio file ({})", path, sf_strerror(nullptr)));
+  }
+  return read_opened(file.get(), info, path, opts);
+}
+
+Signal parse_audio(const std::string& bytes, const std::string& name, const ReadOptions& opts) {
+  SF_VIRTUAL_IO io{&mem_length, &mem_seek, &mem_read, &mem_write, &mem_tell};
+  MemoryFile mem{&bytes};
+  SF_INFO info{};
+  SndfilePtr file(sf_open_virtual(&io, SFM_READ, &info, &mem));
+  if (!file) {
+    throw InputError(fmt::format("{}: not a readable audio file ({})", name, sf_strerror(nullptr)));
+  }
+  return read_opened(file.get(), info, name, opts);
 }
 
 }  // namespace sift::cli

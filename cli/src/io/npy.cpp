@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include <bit>
+#include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -72,7 +73,7 @@ NpyArray parse_npy(const std::string& bytes, const std::string& name) {
   const std::string header = bytes.substr(offset, header_len);
   offset += header_len;
 
-  static const std::regex descr_re(R"('descr'\s*:\s*'([<>|=])([fiu])(\d+)')");
+  static const std::regex descr_re(R"('descr'\s*:\s*'([<>|=])([fiu])(\d{1,2})')");
   static const std::regex order_re(R"('fortran_order'\s*:\s*(True|False))");
   static const std::regex shape_re(R"('shape'\s*:\s*\(\s*([0-9,\s]*)\))");
   std::smatch m;
@@ -94,13 +95,20 @@ NpyArray parse_npy(const std::string& bytes, const std::string& name) {
     const std::size_t next = dims.find(',', pos);
     const std::string tok =
         dims.substr(pos, next == std::string::npos ? std::string::npos : next - pos);
-    if (tok.find_first_not_of(" \t") != std::string::npos) {
-      const unsigned long long d = std::stoull(tok);
-      if (d > std::numeric_limits<std::size_t>::max() / (count == 0 ? 1 : count) / 8) {
+    const auto first = tok.find_first_not_of(" \t");
+    if (first != std::string::npos) {
+      const auto last = tok.find_last_not_of(" \t");
+      std::size_t d = 0;
+      const char* b = tok.data() + first;
+      const char* e = tok.data() + last + 1;
+      const auto [ptr, ec] = std::from_chars(b, e, d);
+      if (ec != std::errc() || ptr != e) throw fail(fmt::format("bad shape '({})'", dims));
+      // Every dimension, and their product in bytes, must stay far below size_t's range.
+      if (d > (std::size_t{1} << 40) || (count != 0 && d > (std::size_t{1} << 40) / count)) {
         throw fail("shape too large");
       }
-      a.shape.push_back(static_cast<std::size_t>(d));
-      count *= static_cast<std::size_t>(d);
+      a.shape.push_back(d);
+      count *= d;
     }
     if (next == std::string::npos) break;
     pos = next + 1;

@@ -39,6 +39,9 @@ struct ReadOptions {
 /// else -> libsndfile, which also recognises files by content).
 [[nodiscard]] Signal read_signal(const std::string& path, const ReadOptions& opts = {});
 [[nodiscard]] Signal read_audio(const std::string& path, const ReadOptions& opts = {});
+/// Audio from memory through libsndfile's virtual I/O (the fuzzer's entry point).
+[[nodiscard]] Signal parse_audio(const std::string& bytes, const std::string& name,
+                                 const ReadOptions& opts = {});
 [[nodiscard]] Signal read_csv(const std::string& path, const ReadOptions& opts = {});
 /// CSV from memory (the fuzzer's entry point); `name` is used in messages.
 [[nodiscard]] Signal parse_csv(const std::string& text, const std::string& name,

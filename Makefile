@@ -1,0 +1,62 @@
+# Sift — the two commands of the README's Quick start, and a few more.
+#   make demo   install missing Debian packages, build Release, run the flagship demo
+#   make test   install, build Release, run the whole test suite through ctest
+#   make asan   the test suite under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make format / format-check, make fuzz, make bench, make clean
+# Packages come from .ci/packages.txt (the one list; .ci/run reads it too).
+JOBS ?= $(shell nproc)
+CMAKE_ARGS ?=
+FUZZ_SECONDS ?= 60
+SIFT := build/release/bin/sift
+FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null | grep -v '^tests/include_check/bad_tree/')
+
+.PHONY: all deps configure build demo test asan format format-check fuzz bench clean
+
+all: build
+
+deps:
+	@.ci/install-deps.sh
+
+configure: deps
+	cmake --preset release $(CMAKE_ARGS)
+
+build: configure
+	cmake --build --preset release -j $(JOBS)
+
+demo: build
+	@samples/demo.sh $(SIFT)
+
+test: build
+	ctest --preset release -j $(JOBS)
+
+asan: deps
+	cmake --preset asan $(CMAKE_ARGS)
+	cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -j $(JOBS)
+
+format:
+	clang-format -i $(FORMAT_FILES)
+
+format-check:
+	clang-format --dry-run --Werror $(FORMAT_FILES)
+	@echo "format-check: $(words $(FORMAT_FILES)) files formatted as .clang-format says"
+
+fuzz: deps
+	cmake --preset fuzz $(CMAKE_ARGS)
+	cmake --build --preset fuzz -j $(JOBS) --target fuzz_csv fuzz_audio fuzz_npy
+	@for f in csv audio npy; do \
+	  work=build/fuzz/corpus-$$f; rm -rf $$work; mkdir -p $$work; \
+	  echo "fuzz: $$f for $(FUZZ_SECONDS) s"; \
+	  build/fuzz/tests/fuzz/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
+	    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=build/fuzz/ $$work tests/fuzz/corpus/$$f \
+	    2> build/fuzz/fuzz_$$f.log || { tail -50 build/fuzz/fuzz_$$f.log; exit 1; }; \
+	  grep -E "^stat::number_of_executed_units|Done" build/fuzz/fuzz_$$f.log | tail -2; \
+	done
+
+bench: build
+	$(SIFT) bench stft
+	$(SIFT) bench emd
+	$(SIFT) bench sim
+
+clean:
+	rm -rf build
