@@ -27,8 +27,7 @@ void RoadLoad::validate() const {
   require(std::abs(slope) < std::numbers::pi / 2, "slope", slope, "(-pi/2, pi/2)");
   require(drag_coefficient >= 0.0 && std::isfinite(drag_coefficient), "drag_coefficient",
           drag_coefficient, "[0, inf)");
-  require(air_density >= 0.0 && std::isfinite(air_density), "air_density", air_density,
-          "[0, inf)");
+  require(air_density >= 0.0 && std::isfinite(air_density), "air_density", air_density, "[0, inf)");
   require(frontal_area >= 0.0 && std::isfinite(frontal_area), "frontal_area", frontal_area,
           "[0, inf)");
   require(rolling_radius > 0.0 && std::isfinite(rolling_radius), "rolling_radius", rolling_radius,
@@ -36,8 +35,8 @@ void RoadLoad::validate() const {
 }
 
 double RoadLoad::torque(double wheel_speed) const noexcept {
-  const double grade = vehicle_mass * gravity *
-                       (rolling_coefficient * std::cos(slope) + std::sin(slope));
+  const double grade =
+      vehicle_mass * gravity * (rolling_coefficient * std::cos(slope) + std::sin(slope));
   const double v = wheel_speed * rolling_radius;
   const double aero = 0.5 * drag_coefficient * air_density * frontal_area * v * std::abs(v);
   return (grade + aero) * rolling_radius;

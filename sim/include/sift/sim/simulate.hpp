@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Time simulation of a network under a Drive with CVODE (BDF, dense direct solver, analytic
+// Jacobian). Clutch stick/slip changes are events located by CVODE's root finding.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sift/sim/drive.hpp"
+#include "sift/sim/network.hpp"
+
+namespace sift::sim {
+
+struct SolverOptions {
+  double t_start = 0.0;                ///< s
+  double t_end = 1.0;                  ///< s, (t_start, inf)
+  double output_rate = 1000.0;         ///< Hz, (0, inf): outputs at t_start + k / output_rate
+  double rtol = 1e-7;                  ///< (0, 1)
+  double atol = 1e-9;                  ///< (0, inf), on deflections (rad) and speeds (rad/s)
+  double max_step = 0.0;               ///< s, 0 = no limit
+  long max_steps = 50'000'000;         ///< internal steps in total, [1, inf)
+  bool analytic_jacobian = true;       ///< false: CVODE difference quotients
+  double stick_stabilisation = 200.0;  ///< 1/s, Baumgarte rate pulling a stuck clutch's slip to 0
+  InertiaVariant variant = InertiaVariant::consistent;
+  /// Called now and then with the fraction of the interval done, [0, 1]. Never from a CVODE
+  /// callback; may be empty.
+  std::function<void(double)> progress{};
+  void validate() const;
+};
+
+enum class Status {
+  success,
+  too_much_work,
+  too_much_accuracy,
+  error_test_failure,
+  convergence_failure,
+  rhs_failure,
+  other_failure
+};
+
+struct SolverStats {
+  long steps = 0, rhs_evals = 0, jac_evals = 0, error_test_fails = 0, nonlinear_iters = 0,
+       root_evals = 0, events = 0, reinits = 0;
+};
+
+/// A clutch stick/slip change.
+struct ClutchEvent {
+  double time = 0.0;
+  std::string clutch;
+  bool locked = false;  ///< true: began to stick; false: began to slip
+};
+
+/// Absolute state of every DOF (LinearModel::dofs order), to start a simulation or continue one.
+struct State {
+  Eigen::VectorXd theta, omega;
+};
+
+struct SimResult {
+  std::vector<std::string> dofs;    ///< DOF names (columns of theta/omega/accel)
+  std::vector<std::string> shafts;  ///< shaft names (columns of twist)
+  std::vector<std::string> clutches;
+  std::vector<double> t;                ///< output times reached
+  Eigen::MatrixXd theta, omega, accel;  ///< rows = t, cols = DOF; rad, rad/s, rad/s²
+  Eigen::MatrixXd twist;  ///< rows = t, cols = shaft: ratio_to·θ_to − ratio_from·θ_from
+  Eigen::MatrixXd clutch_torque;  ///< rows = t, cols = clutch, N·m passed from `from` to `to`
+  Eigen::MatrixXd clutch_slip;    ///< rows = t, cols = clutch, rad/s
+  std::vector<double> rpm;        ///< engine speed: prescribed (constant/ramp/table) or the state
+  std::vector<ClutchEvent> events;
+  State final_state;  ///< at the last time reached
+  Status status = Status::success;
+  std::string message;  ///< CVODE flag name, time and handler message on failure
+  SolverStats stats;
+  [[nodiscard]] bool ok() const noexcept { return status == Status::success; }
+  [[nodiscard]] std::size_t rows() const noexcept { return t.size(); }
+};
+
+/// Simulates from `initial` (absolute θ, ω per DOF) or, when it is empty, from the
+/// quasi-static state of the network spinning rigidly at the initial engine speed (stuck
+/// clutches as rigid, the static deflection under the mean torques). Throws
+/// std::invalid_argument for bad inputs; numerical failures come back in SimResult::status.
+[[nodiscard]] SimResult simulate(const Network& net, const Drive& drive, const SolverOptions& opts,
+                                 const State& initial = {});
+
+/// Output channel names and values, in the order of the trace columns: `time_s`, then per DOF
+/// `theta_<d>`, `omega_<d>`, `accel_<d>`, then relative `theta_<d2>-theta_<d1>`,
+/// `omega_...`, `accel_...` for consecutive DOFs, `twist_<shaft>` per shaft,
+/// `torque_<clutch>` and `slip_<clutch>` per clutch, and `rpm`.
+struct Channels {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> columns;
+};
+[[nodiscard]] Channels channels(const SimResult& r);
+
+/// Appends `more` (a continuation starting where `r` ended) to `r`, dropping a repeated first row.
+void append(SimResult& r, const SimResult& more);
+
+}  // namespace sift::sim

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// A thin RAII adapter over CVODE (BDF, dense direct linear solver, optional analytic Jacobian,
+// root finding). No SUNDIALS type appears here; cvode_solver.cpp is the only file of the
+// project that includes SUNDIALS headers.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sift/sim/simulate.hpp"
+
+namespace sift::sim::detail {
+
+/// The problem CVODE integrates. Callbacks may throw: the adapter catches, makes CVODE stop
+/// and rethrows from step().
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual void rhs(double t, std::span<const double> y, std::span<double> ydot) = 0;
+  /// Column-major size × size Jacobian.
+  virtual void jacobian(double t, std::span<const double> y, std::span<double> jac) = 0;
+  virtual void roots(double t, std::span<const double> y, std::span<double> g) = 0;
+};
+
+struct IntegratorOptions {
+  double rtol = 1e-7, atol = 1e-9, max_step = 0.0;
+  long max_steps = 50'000'000;
+  bool analytic_jacobian = true;
+  std::size_t roots = 0;  ///< number of event functions (all fall-through-zero only)
+};
+
+enum class StepOutcome { step, root, stop, failure };
+
+class CvodeIntegrator {
+ public:
+  CvodeIntegrator(OdeSystem& sys, std::size_t size, const IntegratorOptions& opts);
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+  ~CvodeIntegrator();
+
+  /// (Re)starts at t0 from y0 (after an event changed the discrete state or the frame).
+  void reset(double t0, std::span<const double> y0);
+  /// One internal step, not past tstop. On `root` the state is at the root.
+  StepOutcome step(double tstop);
+  [[nodiscard]] double time() const noexcept;
+  /// Current state (after step()).
+  [[nodiscard]] std::span<const double> state() const noexcept;
+  /// Interpolated k-th derivative of the state at t within the last step.
+  void dense(double t, int k, std::span<double> out);
+  /// Which event functions crossed zero at the last `root` outcome.
+  [[nodiscard]] std::span<const int> roots_found() const noexcept;
+  /// Counters accumulated over all resets.
+  [[nodiscard]] SolverStats stats() const;
+  [[nodiscard]] Status status() const noexcept;
+  [[nodiscard]] const std::string& message() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sift::sim::detail

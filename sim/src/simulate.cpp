@@ -1,0 +1,248 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The time-simulation driver: CVODE steps (one at a time), dense output onto the fixed output
+// grid, clutch events (settle the stick/slip modes, restart) and periodic re-basing of the
+// angle reference.
+#include "sift/sim/simulate.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "check.hpp"
+#include "cvode_solver.hpp"
+#include "model.hpp"
+
+namespace sift::sim {
+
+using detail::require;
+
+void SolverOptions::validate() const {
+  require(std::isfinite(t_start), "sim::SolverOptions: t_start is not finite");
+  require(t_end > t_start && std::isfinite(t_end),
+          "sim::SolverOptions: t_end = " + std::to_string(t_end) +
+              " must exceed t_start = " + std::to_string(t_start));
+  require(output_rate > 0.0 && std::isfinite(output_rate),
+          "sim::SolverOptions: output_rate = " + std::to_string(output_rate) + " not in (0, inf)");
+  require(rtol > 0.0 && rtol < 1.0,
+          "sim::SolverOptions: rtol = " + std::to_string(rtol) + " not in (0, 1)");
+  require(atol > 0.0 && std::isfinite(atol),
+          "sim::SolverOptions: atol = " + std::to_string(atol) + " not in (0, inf)");
+  require(max_step >= 0.0, "sim::SolverOptions: max_step must be >= 0");
+  require(max_steps >= 1, "sim::SolverOptions: max_steps must be >= 1");
+  require(stick_stabilisation >= 0.0 && std::isfinite(stick_stabilisation),
+          "sim::SolverOptions: stick_stabilisation not in [0, inf)");
+  require((t_end - t_start) * output_rate < 1e9,
+          "sim::SolverOptions: more than 1e9 output samples requested");
+}
+
+namespace {
+
+class System final : public detail::OdeSystem {
+ public:
+  explicit System(detail::Model& m) : m_(m) {}
+  void rhs(double t, std::span<const double> y, std::span<double> ydot) override {
+    m_.rhs(t, y, ydot);
+  }
+  void jacobian(double t, std::span<const double> y, std::span<double> jac) override {
+    m_.jacobian(t, y, jac);
+  }
+  void roots(double t, std::span<const double> y, std::span<double> g) override {
+    m_.roots(t, y, g);
+  }
+
+ private:
+  detail::Model& m_;
+};
+
+constexpr double kRebaseInterval = 1.0;  // s
+
+}  // namespace
+
+SimResult simulate(const Network& net, const Drive& drive, const SolverOptions& opts,
+                   const State& initial) {
+  opts.validate();
+  drive.validate();
+  detail::Model model(net, drive, opts);
+  const std::size_t n = model.dofs();
+  const auto ni = static_cast<Eigen::Index>(n);
+  const std::size_t nc = model.clutches();
+  const auto nci = static_cast<Eigen::Index>(nc);
+  const auto nsh = static_cast<Eigen::Index>(model.shafts());
+
+  SimResult r;
+  r.dofs = model.linear().dofs;
+  for (const auto& s : net.shafts) r.shafts.push_back(s.name);
+  for (const auto& c : net.clutches) r.clutches.push_back(c.name);
+
+  const double t0 = opts.t_start;
+  const auto count =
+      static_cast<std::size_t>(std::floor((opts.t_end - t0) * opts.output_rate + 1e-9)) + 1;
+  const auto rows = static_cast<Eigen::Index>(count);
+  const auto t_of = [&](std::size_t k) { return t0 + static_cast<double>(k) / opts.output_rate; };
+  const double t_last = t_of(count - 1);
+  r.t.reserve(count);
+  r.rpm.reserve(count);
+  r.theta.resize(rows, ni);
+  r.omega.resize(rows, ni);
+  r.accel.resize(rows, ni);
+  r.twist.resize(rows, nsh);
+  r.clutch_torque.resize(rows, nci);
+  r.clutch_slip.resize(rows, nci);
+
+  std::vector<double> y(2 * n), yk(2 * n);
+  model.initial_state(t0, initial, y);
+
+  Eigen::VectorXd theta(ni), accel(ni), torque(nci), tw(nsh);
+  const auto record = [&](double t, std::span<const double> s) {
+    const auto row = static_cast<Eigen::Index>(r.t.size());
+    model.absolute_angles(t, s, theta);
+    model.evaluate(t, s, accel, torque);
+    model.twists(s, tw);
+    r.theta.row(row) = theta.transpose();
+    r.omega.row(row) = Eigen::Map<const Eigen::VectorXd>(s.data() + n, ni).transpose();
+    r.accel.row(row) = accel.transpose();
+    r.twist.row(row) = tw.transpose();
+    r.clutch_torque.row(row) = torque.transpose();
+    for (std::size_t c = 0; c < nc; ++c) {
+      r.clutch_slip(row, static_cast<Eigen::Index>(c)) = model.slip(c, s);
+    }
+    r.t.push_back(t);
+    r.rpm.push_back(model.rpm(t, s));
+  };
+  record(t0, y);
+
+  System sys(model);
+  detail::CvodeIntegrator cv(sys, 2 * n,
+                             {.rtol = opts.rtol,
+                              .atol = opts.atol,
+                              .max_step = opts.max_step,
+                              .max_steps = opts.max_steps,
+                              .analytic_jacobian = opts.analytic_jacobian,
+                              .roots = nc});
+  cv.reset(t0, y);
+  const bool rebasing = model.needs_rebase();
+  double next_rebase = rebasing ? t0 + kRebaseInterval : t_last;
+  const double span = t_last - t0;
+  double next_progress = t0;
+  std::size_t k = 1;
+  while (k < count) {
+    const double tstop = std::min(t_last, next_rebase);
+    const detail::StepOutcome out = cv.step(tstop);
+    if (out == detail::StepOutcome::failure) {
+      r.status = cv.status();
+      r.message = cv.message();
+      break;
+    }
+    const double tc = cv.time();
+    while (k < count && t_of(k) <= tc) {
+      cv.dense(t_of(k), 0, yk);
+      record(t_of(k), yk);
+      ++k;
+    }
+    if (out == detail::StepOutcome::root) {
+      const auto s = cv.state();
+      std::copy(s.begin(), s.end(), y.begin());
+      const auto changes = model.settle(tc, y, cv.roots_found());
+      r.events.insert(r.events.end(), changes.begin(), changes.end());
+      if (rebasing) model.rebase(tc, y);
+      cv.reset(tc, y);
+      ++r.stats.events;
+      ++r.stats.reinits;
+    } else if (out == detail::StepOutcome::stop && tc < t_last && tc >= next_rebase) {
+      const auto s = cv.state();
+      std::copy(s.begin(), s.end(), y.begin());
+      model.rebase(tc, y);
+      cv.reset(tc, y);
+      next_rebase = tc + kRebaseInterval;
+      ++r.stats.reinits;
+    }
+    if (opts.progress && tc >= next_progress) {
+      opts.progress(std::min(1.0, (tc - t0) / span));
+      next_progress = tc + 0.01 * span;
+    }
+  }
+  if (opts.progress && r.ok()) opts.progress(1.0);
+  const SolverStats s = cv.stats();
+  r.stats.steps = s.steps;
+  r.stats.rhs_evals = s.rhs_evals;
+  r.stats.jac_evals = s.jac_evals;
+  r.stats.error_test_fails = s.error_test_fails;
+  r.stats.nonlinear_iters = s.nonlinear_iters;
+  r.stats.root_evals = s.root_evals;
+  const auto reached = static_cast<Eigen::Index>(r.t.size());
+  r.theta.conservativeResize(reached, ni);
+  r.omega.conservativeResize(reached, ni);
+  r.accel.conservativeResize(reached, ni);
+  r.twist.conservativeResize(reached, nsh);
+  r.clutch_torque.conservativeResize(reached, nci);
+  r.clutch_slip.conservativeResize(reached, nci);
+  r.final_state.theta = r.theta.row(reached - 1).transpose();
+  r.final_state.omega = r.omega.row(reached - 1).transpose();
+  return r;
+}
+
+Channels channels(const SimResult& r) {
+  Channels c;
+  const auto col = [&](const std::string& name, const auto& values) {
+    c.names.push_back(name);
+    c.columns.emplace_back(values.begin(), values.end());
+  };
+  col("time_s", r.t);
+  const auto nd = static_cast<Eigen::Index>(r.dofs.size());
+  for (Eigen::Index d = 0; d < nd; ++d) {
+    const auto& name = r.dofs[static_cast<std::size_t>(d)];
+    col("theta_" + name, r.theta.col(d));
+    col("omega_" + name, r.omega.col(d));
+    col("accel_" + name, r.accel.col(d));
+  }
+  for (Eigen::Index d = 1; d < nd; ++d) {
+    const auto& a = r.dofs[static_cast<std::size_t>(d)];
+    const auto& b = r.dofs[static_cast<std::size_t>(d - 1)];
+    col("theta_" + a + "-theta_" + b, Eigen::VectorXd(r.theta.col(d) - r.theta.col(d - 1)));
+    col("omega_" + a + "-omega_" + b, Eigen::VectorXd(r.omega.col(d) - r.omega.col(d - 1)));
+    col("accel_" + a + "-accel_" + b, Eigen::VectorXd(r.accel.col(d) - r.accel.col(d - 1)));
+  }
+  for (std::size_t s = 0; s < r.shafts.size(); ++s) {
+    col("twist_" + r.shafts[s], r.twist.col(static_cast<Eigen::Index>(s)));
+  }
+  for (std::size_t k = 0; k < r.clutches.size(); ++k) {
+    col("torque_" + r.clutches[k], r.clutch_torque.col(static_cast<Eigen::Index>(k)));
+    col("slip_" + r.clutches[k], r.clutch_slip.col(static_cast<Eigen::Index>(k)));
+  }
+  col("rpm", r.rpm);
+  return c;
+}
+
+void append(SimResult& r, const SimResult& more) {
+  require(r.dofs == more.dofs && r.shafts == more.shafts && r.clutches == more.clutches,
+          "sim::append: results have different channels");
+  std::size_t skip = 0;
+  if (!r.t.empty() && !more.t.empty() && std::abs(more.t.front() - r.t.back()) < 1e-12) skip = 1;
+  const auto add = static_cast<Eigen::Index>(more.t.size() - skip);
+  const auto old = static_cast<Eigen::Index>(r.t.size());
+  const auto grow = [&](Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    a.conservativeResize(old + add, b.cols());
+    a.bottomRows(add) = b.bottomRows(add);
+  };
+  grow(r.theta, more.theta);
+  grow(r.omega, more.omega);
+  grow(r.accel, more.accel);
+  grow(r.twist, more.twist);
+  grow(r.clutch_torque, more.clutch_torque);
+  grow(r.clutch_slip, more.clutch_slip);
+  r.t.insert(r.t.end(), more.t.begin() + static_cast<std::ptrdiff_t>(skip), more.t.end());
+  r.rpm.insert(r.rpm.end(), more.rpm.begin() + static_cast<std::ptrdiff_t>(skip), more.rpm.end());
+  r.events.insert(r.events.end(), more.events.begin(), more.events.end());
+  r.final_state = more.final_state;
+  r.status = more.status;
+  r.message = more.message;
+  r.stats.steps += more.stats.steps;
+  r.stats.rhs_evals += more.stats.rhs_evals;
+  r.stats.jac_evals += more.stats.jac_evals;
+  r.stats.error_test_fails += more.stats.error_test_fails;
+  r.stats.nonlinear_iters += more.stats.nonlinear_iters;
+  r.stats.root_evals += more.stats.root_evals;
+  r.stats.events += more.stats.events;
+  r.stats.reinits += more.stats.reinits;
+}
+
+}  // namespace sift::sim

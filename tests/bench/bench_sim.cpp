@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// sim benchmarks. BM_Sim_Sweep30s is the figure of docs/performance.md: a 30 s engine sweep
+// (1500 -> 4500 rpm, 2nd gear, absorber on J2 in the modified scheme) with output at 10 kHz;
+// counters: real-time factor and RHS / Jacobian evaluations per simulated second.
+// BM_Sim_SweepShort is a 0.25 s version cheap enough for the ctest smoke run.
+#include <benchmark/benchmark.h>
+
+#include "sift/sim/sim.hpp"
+
+namespace {
+
+using namespace sift::sim;
+
+void run_sweep(benchmark::State& state, double seconds) {
+  const dct::Parameters p;
+  Network net = dct::gear_network(p, 2);
+  Absorber a = p.absorber;
+  a.node = "J2";
+  a.tuning.scheme = TuningScheme::modified;
+  net.absorbers = {a};
+  Drive d;
+  d.speed.mode = SpeedMode::ramp;
+  d.speed.rpm = 1500.0;
+  d.speed.rpm_end = 4500.0;
+  d.speed.ramp_end = seconds;
+  SolverOptions o;
+  o.t_end = seconds;
+  o.output_rate = 10000.0;
+  SolverStats stats;
+  for (auto _ : state) {
+    SimResult r = simulate(net, d, o);
+    if (!r.ok()) state.SkipWithError(r.message.c_str());
+    stats = r.stats;
+    benchmark::DoNotOptimize(r.theta.data());
+    benchmark::ClobberMemory();
+  }
+  const double sim_s = seconds;
+  state.counters["realtime_factor"] = benchmark::Counter(
+      sim_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["rhs_per_sim_s"] = static_cast<double>(stats.rhs_evals) / sim_s;
+  state.counters["jac_per_sim_s"] = static_cast<double>(stats.jac_evals) / sim_s;
+  state.counters["steps_per_sim_s"] = static_cast<double>(stats.steps) / sim_s;
+}
+
+void BM_Sim_Sweep30s(benchmark::State& state) { run_sweep(state, 30.0); }
+void BM_Sim_SweepShort(benchmark::State& state) { run_sweep(state, 0.25); }
+
+void BM_Sim_Modes(benchmark::State& state) {
+  const Network net = dct::gear_network(dct::Parameters{}, 3);
+  const LinearModel lin = assemble(net, {.variant = InertiaVariant::paper});
+  for (auto _ : state) {
+    auto m = modes(lin);
+    benchmark::DoNotOptimize(m.data());
+  }
+}
+
+// Arguments keep the 30 s sweep out of the smoke filter `.*/(1024|4096)$|^[^/]*$`.
+BENCHMARK(BM_Sim_Sweep30s)->Arg(30)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Sim_SweepShort)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Sim_Modes)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Time simulation: energy conservation, CVODE against an independent RK4, steady-state
+// amplitude against the FRF, a 2 -> 3 shift, the sweep's output layout and contract checks.
+#include "sift/sim/simulate.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "sift/sim/dct.hpp"
+#include "sift/sim/modes.hpp"
+
+namespace sift::sim {
+namespace {
+
+Drive free_drive(const char* engine) {
+  Drive d;
+  d.engine_node = engine;
+  d.torque.mean = 0.0;
+  d.torque.harmonics.clear();
+  d.road_mode = RoadLoadMode::none;
+  d.speed.rpm = 0.0;
+  return d;
+}
+
+Network three_mass(double damping) {
+  Network net;
+  net.nodes = {{"A", 0.4}, {"B", 0.2}, {"C", 0.05}};
+  net.shafts = {{"S1", "A", "B", 1e4, damping, 1.0, 1.0}, {"S2", "B", "C", 2e4, damping, 1.0, 2.5}};
+  return net;
+}
+
+TEST(SimulateTest, UndampedEnergyIsConserved) {
+  const Network net = three_mass(0.0);
+  const LinearModel lin = assemble(net);
+  State s;
+  s.theta = Eigen::Vector3d(0.0, 0.01, -0.004);
+  s.omega = Eigen::Vector3d(30.0, 25.0, 5.0);
+  SolverOptions o{.t_end = 0.5, .output_rate = 2000.0, .rtol = 1e-10, .atol = 1e-12};
+  const SimResult r = simulate(net, free_drive("A"), o, s);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const auto energy = [&](Eigen::Index k) {
+    const Eigen::VectorXd th = r.theta.row(k).transpose();
+    const Eigen::VectorXd w = r.omega.row(k).transpose();
+    return 0.5 * w.dot(lin.M * w) + 0.5 * th.dot(lin.K * th);
+  };
+  const double e0 = energy(0);
+  double worst = 0.0;
+  for (Eigen::Index k = 0; k < r.theta.rows(); ++k)
+    worst = std::max(worst, std::abs(energy(k) - e0));
+  EXPECT_LT(worst / e0, 1e-6);  // BDF's numerical dissipation at rtol = 1e-10
+  EXPECT_GT(e0, 1.0);
+}
+
+/// Independent reference: fixed-step classical RK4 on M θ̈ + C θ̇ + K θ = 0.
+Eigen::VectorXd rk4(const LinearModel& m, Eigen::VectorXd th, Eigen::VectorXd w, double t_end,
+                    int steps) {
+  const Eigen::MatrixXd G = m.M.inverse();
+  const double h = t_end / steps;
+  const auto acc = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) -> Eigen::VectorXd {
+    return -G * (m.K * a + m.C * b);
+  };
+  for (int i = 0; i < steps; ++i) {
+    const Eigen::VectorXd k1x = w, k1v = acc(th, w);
+    const Eigen::VectorXd k2x = w + 0.5 * h * k1v, k2v = acc(th + 0.5 * h * k1x, w + 0.5 * h * k1v);
+    const Eigen::VectorXd k3x = w + 0.5 * h * k2v, k3v = acc(th + 0.5 * h * k2x, w + 0.5 * h * k2v);
+    const Eigen::VectorXd k4x = w + h * k3v, k4v = acc(th + h * k3x, w + h * k3v);
+    th += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+    w += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+  }
+  Eigen::VectorXd out(2 * th.size());
+  out << th, w;
+  return out;
+}
+
+TEST(SimulateTest, CvodeAgreesWithFixedStepRk4) {
+  const Network net = three_mass(3.0);
+  const LinearModel lin = assemble(net);
+  State s;
+  s.theta = Eigen::Vector3d(0.0, 0.02, 0.0);
+  s.omega = Eigen::Vector3d(10.0, 10.0, 4.0);
+  SolverOptions o{.t_end = 0.2, .output_rate = 1000.0, .rtol = 1e-10, .atol = 1e-12};
+  const SimResult r = simulate(net, free_drive("A"), o, s);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const Eigen::VectorXd ref = rk4(lin, s.theta, s.omega, 0.2, 40000);
+  const Eigen::Index last = r.theta.rows() - 1;
+  for (Eigen::Index d = 0; d < 3; ++d) {
+    EXPECT_NEAR(r.theta(last, d), ref(d), 1e-7) << d;
+    EXPECT_NEAR(r.omega(last, d), ref(3 + d), 1e-5) << d;
+  }
+}
+
+TEST(SimulateTest, SteadyStateAmplitudeEqualsFrf) {
+  // DCT gear 3 at a prescribed 1800 rpm: one harmonic (order 2, 60 Hz). After the transient
+  // has decayed, the amplitude of θ2 − θ1 equals |FRF| · amplitude · T_E0.
+  const dct::Parameters p;
+  const Network net = dct::gear_network(p, 3);
+  Drive d;
+  d.torque.mean = 100.0;
+  d.torque.harmonics = {{2.0, 0.1}};
+  d.speed.rpm = 1800.0;
+  d.road_mode = RoadLoadMode::balance;
+  SolverOptions o{.t_end = 6.0, .output_rate = 6000.0, .rtol = 1e-9, .atol = 1e-11};
+  const SimResult r = simulate(net, d, o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const double f = 2.0 * 1800.0 / 60.0;
+  const double freq[] = {f};
+  const auto h = frf(assemble(net), "J1", {"J2", "J1"}, freq);
+  const double expected = std::abs(h[0]) * 0.1 * 100.0;
+  // Amplitude over the last second (whole periods): sqrt(2)·RMS about the mean.
+  const auto rows = r.theta.rows();
+  const Eigen::Index n = 6000;
+  const Eigen::VectorXd rel = r.theta.col(1).tail(n) - r.theta.col(0).tail(n);
+  const double mean = rel.mean();
+  const double amp = std::sqrt(2.0 * (rel.array() - mean).square().mean());
+  EXPECT_NEAR(amp, expected, 0.005 * expected);
+  EXPECT_GT(rows, n);
+  // The static twist of K1 carries the mean torque (J1 leads J2).
+  EXPECT_NEAR(mean, -100.0 / p.K1, 1e-3 * 100.0 / p.K1);
+}
+
+TEST(SimulateTest, SweepOutputsOnAnExactGrid) {
+  const dct::Parameters p;
+  Network net = dct::gear_network(p, 2);
+  Absorber a = p.absorber;
+  a.node = "J2";
+  a.tuning.scheme = TuningScheme::modified;
+  net.absorbers = {a};
+  Drive d;
+  d.speed = {.mode = SpeedMode::ramp,
+             .rpm = 1500.0,
+             .rpm_end = 4500.0,
+             .ramp_start = 0.0,
+             .ramp_end = 1.0};
+  SolverOptions o{.t_end = 1.0, .output_rate = 10000.0, .rtol = 1e-7, .atol = 1e-9};
+  const SimResult r = simulate(net, d, o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_EQ(r.rows(), 10001U);
+  for (std::size_t k = 0; k < r.rows(); ++k) ASSERT_DOUBLE_EQ(r.t[k], static_cast<double>(k) / 1e4);
+  EXPECT_NEAR(r.rpm.front(), 1500.0, 1e-9);
+  EXPECT_NEAR(r.rpm.back(), 4500.0, 1e-9);
+  // Balanced road load: the engine follows the prescribed speed on average.
+  EXPECT_NEAR(r.omega(r.omega.rows() - 1, 0), 4500.0 * std::numbers::pi / 30.0, 5.0);
+  EXPECT_TRUE(r.theta.allFinite() && r.accel.allFinite());
+  const Channels ch = channels(r);
+  EXPECT_EQ(ch.names.front(), "time_s");
+  EXPECT_EQ(ch.names[1], "theta_J1");
+  EXPECT_EQ(ch.names[2], "omega_J1");
+  EXPECT_EQ(ch.names[3], "accel_J1");
+  EXPECT_THAT(ch.names, testing::Contains("theta_J2-theta_J1"));
+  EXPECT_THAT(ch.names, testing::Contains("theta_JA"));
+  EXPECT_EQ(ch.names.back(), "rpm");
+  for (const auto& c : ch.columns) EXPECT_EQ(c.size(), r.rows());
+}
+
+TEST(SimulateTest, TwoToThreeShiftLocksUpWithBoundedTorque) {
+  const dct::Parameters p;
+  const double ts = 0.5;
+  const Network net = dct::shift_network(p, 2, 3, ts);
+  Drive d;
+  d.speed.rpm = 100.0 * 30.0 / std::numbers::pi;  // the paper's 100 rad/s
+  SolverOptions o{.t_end = 2.5, .output_rate = 5000.0, .rtol = 1e-7, .atol = 1e-9};
+  const SimResult r = simulate(net, d, o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(r.theta.allFinite() && r.omega.allFinite() && r.accel.allFinite());
+  EXPECT_TRUE(r.clutch_torque.allFinite());
+  for (std::size_t k = 1; k < r.rows(); ++k) {
+    ASSERT_NEAR(r.t[k] - r.t[k - 1], 2e-4, 1e-12);
+  }
+  // The on-coming odd clutch ends locked, the even one slipping (released).
+  bool odd_locked = false, even_released = false;
+  for (const auto& e : r.events) {
+    if (e.clutch == "clutch_odd" && e.locked) odd_locked = true;
+    if (e.clutch == "clutch_even" && !e.locked) even_released = true;
+  }
+  EXPECT_TRUE(odd_locked);
+  EXPECT_TRUE(even_released);
+  const Eigen::Index last = r.clutch_slip.rows() - 1;
+  EXPECT_NEAR(r.clutch_slip(last, 0), 0.0, 1e-3);  // odd locked
+  // Transmitted torque never exceeds the capacity at full pressure.
+  const double cap = p.clutch.friction_coefficient * p.clutch.pressure_full * p.clutch.area *
+                     p.clutch.mean_radius * p.clutch.surfaces;
+  EXPECT_LE(r.clutch_torque.cwiseAbs().maxCoeff(), cap * (1.0 + 1e-6));
+  // After lock-up the engine turns i1(3rd) times faster than the lay shaft J3B, on average
+  // over the last 0.5 s (the shift shock rings in the 1.6 Hz mode).
+  const auto j3b = std::find(r.dofs.begin(), r.dofs.end(), "J3B") - r.dofs.begin();
+  const Eigen::Index tail = 2500;
+  const double ratio = r.omega.col(0).tail(tail).mean() / r.omega.col(j3b).tail(tail).mean();
+  EXPECT_NEAR(ratio, p.gear(3).i1, 0.005 * ratio);
+}
+
+TEST(SimulateTest, ContractViolationsNameTheField) {
+  const Network net = three_mass(0.0);
+  EXPECT_THAT([&] { (void)simulate(net, free_drive("A"), {.t_end = -1.0}); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("t_end")));
+  EXPECT_THAT([&] { (void)simulate(net, free_drive("A"), {.output_rate = 0.0}); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("output_rate")));
+  EXPECT_THAT([&] { (void)simulate(net, free_drive("Z"), {}); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("'Z'")));
+  Drive d = free_drive("A");
+  d.torque.harmonics = {{-2.0, 1.0}};
+  EXPECT_THAT([&] { (void)simulate(net, d, {}); }, testing::ThrowsMessage<std::invalid_argument>(
+                                                       testing::HasSubstr("harmonics[0].order")));
+}
+
+}  // namespace
+}  // namespace sift::sim
