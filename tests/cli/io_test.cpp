@@ -3,6 +3,7 @@
 // input gives an InputError that names the file and the problem, leaving no output behind.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -265,6 +266,19 @@ TEST(BadInput, EmptyMissingFolderAndUnknownFormat) {
   write_text(d / "junk.wav", std::string(1000, '\x5a'));
   EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "junk.wav"); }),
               HasSubstr("junk.wav: not a readable audio file"));
+}
+
+TEST(BadInput, UnreadableFileIsRefused) {
+  TempDir d;
+  write_text(d / "locked.csv", "x\n1\n");
+  fs::permissions(d / "locked.csv", fs::perms::none);
+  if (::geteuid() == 0) {
+    // root reads any file whatever its mode bits, so the refusal cannot be provoked here;
+    // the check (access(R_OK)) is still exercised by the non-root developer runs.
+    GTEST_SKIP() << "running as root: permission bits do not stop reads";
+  }
+  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "locked.csv"); }),
+              HasSubstr("locked.csv: permission denied"));
 }
 
 TEST(BadInput, TruncatedWavIsRefused) {

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <regex>
+#include <string_view>
 
 #include "core/errors.hpp"
 
@@ -73,23 +73,54 @@ NpyArray parse_npy(const std::string& bytes, const std::string& name) {
   const std::string header = bytes.substr(offset, header_len);
   offset += header_len;
 
-  static const std::regex descr_re(R"('descr'\s*:\s*'([<>|=])([fiu])(\d{1,2})')");
-  static const std::regex order_re(R"('fortran_order'\s*:\s*(True|False))");
-  static const std::regex shape_re(R"('shape'\s*:\s*\(\s*([0-9,\s]*)\))");
-  std::smatch m;
-  if (!std::regex_search(header, m, descr_re)) throw fail("no 'descr' in the header");
-  const char endian = m[1].str()[0];
-  const char kind = m[2].str()[0];
-  const int width = std::stoi(m[3].str());
+  // The header is a Python dict literal; only three keys matter. A small scanner rather than
+  // std::regex: regex is slow, recursion-deep on hostile input, and trips GCC 12 warnings.
+  auto value_of = [&](const std::string& key) -> std::string_view {
+    const std::string quoted = "'" + key + "'";
+    const auto k = header.find(quoted);
+    if (k == std::string::npos) throw fail(fmt::format("no '{}' in the header", key));
+    auto v = header.find(':', k + quoted.size());
+    if (v == std::string::npos) throw fail(fmt::format("no value for '{}'", key));
+    ++v;
+    while (v < header.size() && (header[v] == ' ' || header[v] == '\t')) ++v;
+    return std::string_view(header).substr(v);
+  };
+  std::string_view descr = value_of("descr");
+  if (descr.size() < 2 || descr.front() != '\'') throw fail("'descr' is not a string");
+  descr = descr.substr(1, descr.find('\'', 1) == std::string_view::npos ? std::string_view::npos
+                                                                        : descr.find('\'', 1) - 1);
+  if (descr.size() < 3 || descr.size() > 4) {
+    throw fail(fmt::format("dtype '{}' is not supported", descr));
+  }
+  const char endian = descr[0];
+  const char kind = descr[1];
+  int width = 0;
+  {
+    const auto [ptr, ec] = std::from_chars(descr.data() + 2, descr.data() + descr.size(), width);
+    if (ec != std::errc() || ptr != descr.data() + descr.size()) {
+      throw fail(fmt::format("dtype '{}' is not supported", descr));
+    }
+  }
   if (endian == '>' && width > 1) throw fail("big-endian data is not supported");
+  if (endian != '<' && endian != '|' && endian != '=' && endian != '>') {
+    throw fail(fmt::format("dtype '{}' is not supported", descr));
+  }
   const bool supported = (kind == 'f' && (width == 4 || width == 8)) ||
                          (kind == 'i' && (width == 2 || width == 4 || width == 8));
-  if (!supported) throw fail(fmt::format("dtype '{}{}' is not supported", kind, width));
+  if (!supported) throw fail(fmt::format("dtype '{}' is not supported", descr));
   NpyArray a;
-  if (!std::regex_search(header, m, order_re)) throw fail("no 'fortran_order' in the header");
-  a.fortran_order = m[1].str() == "True";
-  if (!std::regex_search(header, m, shape_re)) throw fail("no 'shape' in the header");
-  const std::string dims = m[1].str();
+  const std::string_view order = value_of("fortran_order");
+  if (order.substr(0, 4) == "True") {
+    a.fortran_order = true;
+  } else if (order.substr(0, 5) != "False") {
+    throw fail("'fortran_order' is neither True nor False");
+  }
+  const std::string_view shape = value_of("shape");
+  const auto close = shape.find(')');
+  if (shape.empty() || shape.front() != '(' || close == std::string_view::npos) {
+    throw fail("'shape' is not a tuple");
+  }
+  const std::string dims(shape.substr(1, close - 1));
   std::size_t count = 1;
   for (std::size_t pos = 0; pos < dims.size();) {
     const std::size_t next = dims.find(',', pos);
