@@ -7,9 +7,7 @@
 namespace sift::hht::detail {
 namespace {
 
-constexpr std::uint64_t rotl(std::uint64_t x, int k) noexcept {
-  return (x << k) | (x >> (64 - k));
-}
+constexpr std::uint64_t rotl(std::uint64_t x, int k) noexcept { return (x << k) | (x >> (64 - k)); }
 
 std::uint64_t splitmix64(std::uint64_t& x) noexcept {
   std::uint64_t z = (x += 0x9E3779B97F4A7C15ULL);
@@ -43,9 +41,7 @@ std::uint64_t Rng::next() noexcept {
   return result;
 }
 
-double Rng::uniform() noexcept {
-  return static_cast<double>(next() >> 11) * 0x1.0p-53;
-}
+double Rng::uniform() noexcept { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
 double Rng::normal() noexcept {
   if (has_spare_) {
@@ -60,6 +56,10 @@ double Rng::normal() noexcept {
   spare_ = r * std::sin(a);
   has_spare_ = true;
   return r * std::cos(a);
+}
+
+void Rng::fill_normal(double* out, std::size_t n, double scale) noexcept {
+  for (std::size_t i = 0; i < n; ++i) out[i] = scale * normal();
 }
 
 }  // namespace sift::hht::detail

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace sift::hht::detail {
@@ -26,6 +27,8 @@ class Rng {
   double uniform() noexcept;
   /// Standard normal N(0, 1) by Box-Muller.
   double normal() noexcept;
+  /// out[i] = scale * normal(), in order: the same values as successive normal() calls.
+  void fill_normal(double* out, std::size_t n, double scale) noexcept;
 
  private:
   std::array<std::uint64_t, 4> s_{};

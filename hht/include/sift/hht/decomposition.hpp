@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The result of an EMD-family decomposition: IMFs column-wise, the residue apart, and the
+// diagnostics of each IMF and of the whole.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace sift::hht {
+
+/// Why the sifting of one IMF ended.
+enum class SiftStop {
+  fixed,         ///< the fixed number of siftings was done
+  s_number,      ///< the S-number criterion held S times in a row
+  cauchy_sd,     ///< Cauchy SD fell below its threshold
+  rilling,       ///< Rilling's theta1/theta2/alpha criterion held
+  max_siftings,  ///< the cap was reached first (not converged)
+  few_extrema,   ///< the sifted signal had fewer than three extrema (no envelope to take)
+};
+
+/// Why the decomposition ended.
+enum class DecompositionStop {
+  too_few_samples,  ///< n <= 3: nothing to sift
+  max_imfs,         ///< the IMF count reached max_imfs (or the automatic count)
+  few_extrema,      ///< the residue is monotone or has fewer than three extrema
+  energy_ratio,     ///< the signal-to-residue energy ratio exceeded max_energy_ratio_db
+};
+
+[[nodiscard]] std::string_view to_string(SiftStop s) noexcept;
+[[nodiscard]] std::string_view to_string(DecompositionStop s) noexcept;
+
+struct ImfStats {
+  /// Siftings done. Ensembles: the largest count over members.
+  unsigned siftings = 0;
+  /// The rule that fired. Ensembles: the one that fired for most members.
+  SiftStop stop = SiftStop::max_siftings;
+  /// False if the cap was reached (ensembles: for any member).
+  bool converged = false;
+  std::size_t maxima = 0;          ///< of the returned IMF
+  std::size_t minima = 0;          ///< of the returned IMF
+  std::size_t zero_crossings = 0;  ///< of the returned IMF
+  /// sum imf^2 / sum over all components (IMFs and residue) of sum c^2, in [0, 1].
+  double energy_share = 0.0;
+};
+
+/// IMFs stored column-wise: imfs.col(k) is IMF k + 1 (the fastest first), contiguous.
+struct Decomposition {
+  Eigen::MatrixXd imfs;         ///< n x K
+  Eigen::VectorXd residual;     ///< n; imfs.rowwise().sum() + residual == input (to rounding)
+  std::vector<ImfStats> stats;  ///< one per IMF
+  /// Ensembles with ensemble_std: n x K standard deviation over members of each IMF's member
+  /// estimates; empty otherwise.
+  Eigen::MatrixXd imf_std;
+  DecompositionStop stop = DecompositionStop::too_few_samples;
+  /// Huang et al. (1998) orthogonality index over IMFs and residue:
+  /// sum_{j != k} <c_j, c_k> / sum x^2 (0 for a zero signal).
+  double orthogonality_index = 0.0;
+  /// ||x - (sum imfs + residual)||_2 / ||x||_2 (absolute if x == 0).
+  double reconstruction_error = 0.0;
+
+  [[nodiscard]] std::span<const double> imf(std::size_t k) const;
+  [[nodiscard]] std::size_t size() const noexcept { return static_cast<std::size_t>(imfs.cols()); }
+  [[nodiscard]] bool all_converged() const noexcept;
+};
+
+}  // namespace sift::hht

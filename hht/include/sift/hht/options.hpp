@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Options of the empirical mode decomposition and of its noise-assisted variants. Every choice
+// is explicit; docs/conventions-emd.md lists the defaults and where each comes from.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+
+namespace sift::hht {
+
+/// Interpolant through the extrema that makes an envelope.
+enum class Spline {
+  not_a_knot,  ///< cubic spline, not-a-knot ends (MATLAB `spline`, emd.m, libeemd); default
+  natural,     ///< cubic spline, zero second derivative at both ends
+  pchip,       ///< shape-preserving piecewise cubic Hermite (Fritsch-Carlson, MATLAB `pchip`)
+  akima,       ///< Akima (1970) piecewise cubic: reproduces straight lines, little overshoot
+};
+
+/// What the envelopes do beyond the first and last extremum.
+enum class Boundary {
+  mirror,                ///< mirror N extrema about the end extremum or the end point
+                         ///< (Rilling & Flandrin's emd.m rule); default, N = mirror_extrema
+  linear_extrapolation,  ///< one knot at each end on the line through the two end extrema,
+                         ///< clipped by the end sample (Wu & Huang 2009, libeemd)
+  none,                  ///< the end samples themselves are knots of both envelopes
+  antisymmetric,         ///< odd reflection about the end sample: x(-t) = 2 x(0) - x(t)
+};
+
+/// Rule that ends the sifting of one IMF (always under SiftingOptions::max_siftings).
+enum class StopRule {
+  fixed,      ///< exactly `fixed_siftings` siftings (libeemd with S = 0, PyEMD FIXE)
+  s_number,   ///< S consecutive siftings whose extrema and zero-crossing counts differ by at
+              ///< most one (Huang et al. 1999/2003; libeemd's default S = 4)
+  cauchy_sd,  ///< SD = sum (h_{k-1} - h_k)^2 / sum h_{k-1}^2 < sd_threshold (Huang 1998,
+              ///< in the ratio-of-sums form MATLAB's SiftRelativeTolerance uses)
+  rilling,    ///< |mean| / amplitude < theta1 except on a fraction alpha of the samples, and
+              ///< < theta2 everywhere (Rilling, Flandrin & Goncalves 2003; emd.m default)
+};
+
+struct SiftingOptions {
+  StopRule rule = StopRule::s_number;
+  unsigned fixed_siftings = 10;  ///< [1, inf), for StopRule::fixed
+  unsigned s_number = 4;         ///< [1, inf), for StopRule::s_number
+  double sd_threshold = 0.2;     ///< (0, inf), for StopRule::cauchy_sd
+  double theta1 = 0.05;          ///< (0, inf), for StopRule::rilling
+  double theta2 = 0.5;           ///< [theta1, inf), for StopRule::rilling
+  double alpha = 0.05;           ///< [0, 1], for StopRule::rilling
+  unsigned max_siftings = 50;    ///< [1, inf): cap under every rule
+  /// Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+/// `max_imfs` value meaning "until the residue has fewer than three extrema" (emd.m's
+/// MAXMODES = Inf). Ensembles need a finite count and treat it as 0 (automatic).
+inline constexpr std::size_t kUnlimitedImfs = std::numeric_limits<std::size_t>::max();
+
+struct EmdOptions {
+  /// [0, inf]. 0 = automatic: at most floor(log2 n) - 1 IMFs, so that IMFs + residue make
+  /// floor(log2 n) components (libeemd's emd_num_imfs); n <= 3 always gives 0 IMFs.
+  /// kUnlimitedImfs: no cap. The decomposition may stop earlier (see below).
+  std::size_t max_imfs = 0;
+  SiftingOptions sifting{};
+  Spline spline = Spline::not_a_knot;
+  Boundary boundary = Boundary::mirror;
+  unsigned mirror_extrema = 2;     ///< [1, 64]: N for Boundary::mirror / antisymmetric
+  bool parabolic_extrema = false;  ///< refine strict extrema by a parabola through 3 samples
+  /// [0, inf) dB. 0 disables. Otherwise the decomposition stops once
+  /// 10 log10(sum x^2 / sum r^2) exceeds it (MATLAB's MaxEnergyRatio, default 20 there).
+  double max_energy_ratio_db = 0.0;
+  /// Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+/// Called after each ensemble member has been reduced: `done` of `total` members-stages.
+/// Called from worker threads, one call at a time, with `done` increasing.
+using ProgressFn = std::function<void(std::size_t done, std::size_t total)>;
+
+/// Options of EEMD, CEEMDAN and ICEEMDAN.
+struct EnsembleOptions {
+  EmdOptions emd{};
+  std::size_t ensemble_size = 100;  ///< [1, inf)
+  /// [0, inf): noise standard deviation relative to the population std of x (EEMD's
+  /// "noise width", CEEMDAN/ICEEMDAN's epsilon_0). 0 with one member reproduces EMD.
+  double noise_strength = 0.2;
+  std::uint64_t seed = 0;     ///< member i draws from stream (seed, i), whatever thread runs it
+  std::size_t threads = 1;    ///< [0, inf): 0 = all the OpenMP threads available
+  bool ensemble_std = false;  ///< also return the per-IMF standard deviation over members
+  ProgressFn progress{};      ///< optional; see ProgressFn
+  /// Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+using EemdOptions = EnsembleOptions;
+
+}  // namespace sift::hht

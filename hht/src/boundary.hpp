@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// End conditions of the envelopes: knots added before the first and after the last extremum.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "sift/hht/options.hpp"
+
+namespace sift::hht::detail {
+
+/// Knots of one envelope. The extrema search writes the interior knots from index `front`;
+/// the boundary stage then adds knots in the room before and after them.
+struct KnotBuffer {
+  std::vector<double> t, v;
+  std::size_t front = 0;  ///< where the interior knots start
+  std::size_t first = 0;  ///< first knot after the boundary stage
+  std::size_t count = 0;  ///< knots after the boundary stage
+
+  /// Room for the extrema of n samples and `room` extra knots at each end.
+  void reserve(std::size_t n, std::size_t room);
+  [[nodiscard]] double* interior_t() noexcept { return t.data() + front; }
+  [[nodiscard]] double* interior_v() noexcept { return v.data() + front; }
+  [[nodiscard]] const double* knots_t() const noexcept { return t.data() + first; }
+  [[nodiscard]] const double* knots_v() const noexcept { return v.data() + first; }
+};
+
+/// Knots each end may add, for `mirror_extrema` = N.
+[[nodiscard]] constexpr std::size_t boundary_room(unsigned mirror_extrema) noexcept {
+  return static_cast<std::size_t>(mirror_extrema) + 2;
+}
+
+/// Adds the end knots to both envelopes of x[0..n), whose interior maxima (nmax >= 1) and
+/// minima (nmin >= 1) are already in `upper` and `lower`; sets first/count of both.
+void add_boundary(const double* x, std::size_t n, Boundary mode, unsigned mirror_extrema,
+                  KnotBuffer& upper, std::size_t nmax, KnotBuffer& lower, std::size_t nmin);
+
+}  // namespace sift::hht::detail

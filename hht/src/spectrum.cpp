@@ -1,0 +1,280 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The sparse Hilbert spectrum: frequency grids, accumulation, dense views, display smoothing,
+// the marginal spectrum and the energies against time (docs/conventions-hht.md).
+#include "sift/hht/spectrum.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "spectrum_check.hpp"
+
+namespace sift::hht {
+namespace {
+
+using detail::spectrum_fail;
+
+constexpr std::size_t kMaxBins = std::size_t{1} << 31;
+
+// Adds one sample's contribution to the block's entries; consecutive samples of one IMF in
+// the same bin are merged on the fly (the common case), the rest by merge_block().
+struct Accumulator {
+  std::vector<SpectrumEntry> block;
+  std::vector<std::ptrdiff_t> last;  // per IMF: index in `block` of its latest entry, or -1
+
+  void add(std::uint32_t bin, std::uint32_t imf, double f, double c) {
+    const std::ptrdiff_t at = last[imf];
+    if (at >= 0 && block[static_cast<std::size_t>(at)].bin == bin) {
+      auto& e = block[static_cast<std::size_t>(at)];
+      e.frequency += c * f;
+      e.value += c;
+      return;
+    }
+    last[imf] = static_cast<std::ptrdiff_t>(block.size());
+    block.push_back({bin, imf, c * f, c});
+  }
+};
+
+// Sorts the block by (bin, imf), merges equal keys, and appends it, turning the sums into a
+// mean over `count` samples and the frequency sums into weighted means.
+void flush_block(std::vector<SpectrumEntry>& block, std::size_t count,
+                 std::vector<SpectrumEntry>& out) {
+  std::sort(block.begin(), block.end(), [](const SpectrumEntry& a, const SpectrumEntry& b) {
+    return a.bin != b.bin ? a.bin < b.bin : a.imf < b.imf;
+  });
+  const double inv = 1.0 / static_cast<double>(count);
+  for (std::size_t i = 0; i < block.size();) {
+    SpectrumEntry e = block[i];
+    std::size_t j = i + 1;
+    for (; j < block.size() && block[j].bin == e.bin && block[j].imf == e.imf; ++j) {
+      e.frequency += block[j].frequency;
+      e.value += block[j].value;
+    }
+    e.frequency /= e.value;
+    e.value *= inv;
+    out.push_back(e);
+    i = j;
+  }
+  block.clear();
+}
+
+}  // namespace
+
+void FrequencyGrid::validate() const {
+  const char* kType = "FrequencyGrid";
+  if (bins < 1 || bins >= kMaxBins) spectrum_fail(kType, "bins", bins, "[1, 2^31)");
+  if (!std::isfinite(fmin) || fmin < 0.0) spectrum_fail(kType, "fmin", fmin, "[0, fmax)");
+  if (scale == FrequencyScale::log && !(fmin > 0.0)) {
+    spectrum_fail(kType, "fmin", fmin, "(0, fmax) for a log grid");
+  }
+  if (fmax != 0.0 && (!std::isfinite(fmax) || !(fmax > fmin))) {
+    spectrum_fail(kType, "fmax", fmax, "(fmin, inf) or 0");
+  }
+  if (scale != FrequencyScale::linear && scale != FrequencyScale::log) {
+    spectrum_fail(kType, "scale", static_cast<int>(scale), "{linear, log}");
+  }
+}
+
+FrequencyGrid FrequencyGrid::resolved(double sample_rate) const {
+  FrequencyGrid g = *this;
+  if (g.fmax == 0.0) g.fmax = 0.5 * sample_rate;
+  g.validate();
+  if (g.fmax == 0.0) spectrum_fail("FrequencyGrid", "fmax", g.fmax, "(fmin, inf)");
+  return g;
+}
+
+std::ptrdiff_t FrequencyGrid::bin_of(double f) const noexcept {
+  if (!(f >= fmin && f <= fmax)) return -1;  // also NaN
+  const double u = scale == FrequencyScale::linear ? (f - fmin) / (fmax - fmin)
+                                                   : std::log(f / fmin) / std::log(fmax / fmin);
+  const auto b = static_cast<std::ptrdiff_t>(u * static_cast<double>(bins));
+  return std::clamp<std::ptrdiff_t>(b, 0, static_cast<std::ptrdiff_t>(bins) - 1);
+}
+
+std::vector<double> FrequencyGrid::edges() const {
+  std::vector<double> e(bins + 1);
+  const auto nb = static_cast<double>(bins);
+  for (std::size_t b = 0; b <= bins; ++b) {
+    const double u = static_cast<double>(b) / nb;
+    e[b] = scale == FrequencyScale::linear ? fmin + u * (fmax - fmin)
+                                           : fmin * std::pow(fmax / fmin, u);
+  }
+  e[bins] = fmax;
+  return e;
+}
+
+std::vector<double> FrequencyGrid::centres() const {
+  const auto e = edges();
+  std::vector<double> c(bins);
+  for (std::size_t b = 0; b < bins; ++b) {
+    c[b] = scale == FrequencyScale::linear ? 0.5 * (e[b] + e[b + 1]) : std::sqrt(e[b] * e[b + 1]);
+  }
+  return c;
+}
+
+void HilbertSpectrumOptions::validate() const {
+  grid.validate();
+  if (decimation < 1) spectrum_fail("HilbertSpectrumOptions", "decimation", decimation, "[1, inf)");
+  if (value != SpectrumValue::energy && value != SpectrumValue::amplitude) {
+    spectrum_fail("HilbertSpectrumOptions", "value", static_cast<int>(value),
+                  "{energy, amplitude}");
+  }
+}
+
+std::span<const SpectrumEntry> HilbertSpectrum::step(std::size_t j) const {
+  if (j >= steps()) {
+    spectrum_fail("HilbertSpectrum::step", "j", j, "[0, steps())");
+  }
+  return {entries.data() + offsets[j], offsets[j + 1] - offsets[j]};
+}
+
+std::size_t HilbertSpectrum::block_size(std::size_t j) const noexcept {
+  const std::size_t begin = j * decimation;
+  return begin >= samples ? 0 : std::min(decimation, samples - begin);
+}
+
+fft::RowMatrix<double> HilbertSpectrum::dense() const {
+  fft::RowMatrix<double> m = fft::RowMatrix<double>::Zero(static_cast<Eigen::Index>(steps()),
+                                                          static_cast<Eigen::Index>(grid.bins));
+  for (std::size_t j = 0; j < steps(); ++j) {
+    for (const auto& e : step(j)) m(static_cast<Eigen::Index>(j), e.bin) += e.value;
+  }
+  return m;
+}
+
+fft::RowMatrix<double> HilbertSpectrum::dense(const FrequencyGrid& g) const {
+  g.validate();
+  if (g.fmax == 0.0) spectrum_fail("HilbertSpectrum::dense", "g.fmax", g.fmax, "(fmin, inf)");
+  fft::RowMatrix<double> m = fft::RowMatrix<double>::Zero(static_cast<Eigen::Index>(steps()),
+                                                          static_cast<Eigen::Index>(g.bins));
+  for (std::size_t j = 0; j < steps(); ++j) {
+    for (const auto& e : step(j)) {
+      const std::ptrdiff_t b = g.bin_of(e.frequency);
+      if (b >= 0) m(static_cast<Eigen::Index>(j), b) += e.value;
+    }
+  }
+  return m;
+}
+
+double HilbertSpectrum::total() const noexcept {
+  double sum = 0.0;
+  for (std::size_t j = 0; j + 1 < offsets.size(); ++j) {
+    double s = 0.0;
+    for (std::size_t e = offsets[j]; e < offsets[j + 1]; ++e) s += entries[e].value;
+    sum += s * static_cast<double>(block_size(j));
+  }
+  return sum;
+}
+
+HilbertSpectrum hilbert_spectrum(const Instantaneous& inst, const HilbertSpectrumOptions& opts) {
+  opts.validate();
+  HilbertSpectrum s;
+  s.grid = opts.grid.resolved(inst.sample_rate);
+  s.value = opts.value;
+  s.sample_rate = inst.sample_rate;
+  s.decimation = opts.decimation;
+  s.samples = inst.samples();
+  s.imfs = inst.imfs();
+  const std::size_t n = s.samples, k = s.imfs, d = s.decimation;
+  const std::size_t steps = (n + d - 1) / d;
+  s.times.resize(steps);
+  s.offsets.assign(steps + 1, 0);
+  s.entries.reserve(steps * k);
+  Accumulator acc;
+  acc.last.assign(k, -1);
+  for (std::size_t j = 0; j < steps; ++j) {
+    const std::size_t begin = j * d, count = std::min(d, n - begin);
+    s.times[j] =
+        (static_cast<double>(begin) + 0.5 * static_cast<double>(count - 1)) / s.sample_rate;
+    std::fill(acc.last.begin(), acc.last.end(), -1);
+    for (std::size_t c = 0; c < k; ++c) {
+      const auto col = static_cast<Eigen::Index>(c);
+      for (std::size_t i = begin; i < begin + count; ++i) {
+        const auto row = static_cast<Eigen::Index>(i);
+        if ((inst.flags(row, col) & opts.exclude) != 0) continue;
+        const double a = inst.amplitude(row, col);
+        const double v = opts.value == SpectrumValue::energy ? 0.5 * a * a : a;
+        if (!(v > 0.0)) continue;
+        const double f = inst.frequency(row, col);
+        const std::ptrdiff_t b = s.grid.bin_of(f);
+        if (b < 0) continue;
+        acc.add(static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c), f, v);
+      }
+    }
+    flush_block(acc.block, count, s.entries);
+    s.offsets[j + 1] = s.entries.size();
+  }
+  return s;
+}
+
+fft::RowMatrix<double> gaussian_smooth(const fft::RowMatrix<double>& map, double sigma_steps,
+                                       double sigma_bins) {
+  if (!(sigma_steps >= 0.0) || !std::isfinite(sigma_steps)) {
+    spectrum_fail("gaussian_smooth", "sigma_steps", sigma_steps, "[0, inf)");
+  }
+  if (!(sigma_bins >= 0.0) || !std::isfinite(sigma_bins)) {
+    spectrum_fail("gaussian_smooth", "sigma_bins", sigma_bins, "[0, inf)");
+  }
+  // One pass along one axis of a row-major map: `len` cells `stride` apart, `lines` lines.
+  auto pass = [](const fft::RowMatrix<double>& in, double sigma, bool along_rows) {
+    fft::RowMatrix<double> out = in;
+    if (sigma == 0.0) return out;
+    const auto radius = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma));
+    std::vector<double> w(static_cast<std::size_t>(2 * radius + 1));
+    for (std::ptrdiff_t r = -radius; r <= radius; ++r) {
+      const double u = static_cast<double>(r) / sigma;
+      w[static_cast<std::size_t>(r + radius)] = std::exp(-0.5 * u * u);
+    }
+    const Eigen::Index len = along_rows ? in.rows() : in.cols();
+    const Eigen::Index lines = along_rows ? in.cols() : in.rows();
+    for (Eigen::Index l = 0; l < lines; ++l) {
+      for (Eigen::Index i = 0; i < len; ++i) {
+        double sum = 0.0, wsum = 0.0;
+        for (std::ptrdiff_t r = -radius; r <= radius; ++r) {
+          const Eigen::Index q = i + r;
+          if (q < 0 || q >= len) continue;
+          const double wr = w[static_cast<std::size_t>(r + radius)];
+          sum += wr * (along_rows ? in(q, l) : in(l, q));
+          wsum += wr;
+        }
+        (along_rows ? out(i, l) : out(l, i)) = sum / wsum;
+      }
+    }
+    return out;
+  };
+  return pass(pass(map, sigma_steps, true), sigma_bins, false);
+}
+
+MarginalSpectrum marginal_spectrum(const HilbertSpectrum& s) {
+  MarginalSpectrum m;
+  m.freqs = s.grid.centres();
+  m.values.assign(s.grid.bins, 0.0);
+  if (s.samples == 0) return m;
+  for (std::size_t j = 0; j < s.steps(); ++j) {
+    const auto w = static_cast<double>(s.block_size(j));
+    for (const auto& e : s.step(j)) m.values[e.bin] += w * e.value;
+  }
+  for (double& v : m.values) v /= static_cast<double>(s.samples);
+  return m;
+}
+
+std::vector<double> band_energy(const HilbertSpectrum& s, double fmin, double fmax) {
+  if (s.value != SpectrumValue::energy) {
+    spectrum_fail("band_energy", "s.value", "amplitude", "{energy}");
+  }
+  if (!(fmin >= 0.0) || std::isnan(fmin)) spectrum_fail("band_energy", "fmin", fmin, "[0, fmax)");
+  if (!(fmax > fmin)) spectrum_fail("band_energy", "fmax", fmax, "(fmin, inf]");
+  std::vector<double> out(s.steps(), 0.0);
+  for (std::size_t j = 0; j < s.steps(); ++j) {
+    for (const auto& e : s.step(j)) {
+      if (e.frequency >= fmin && e.frequency <= fmax) out[j] += e.value;
+    }
+  }
+  return out;
+}
+
+std::vector<double> instantaneous_energy(const HilbertSpectrum& s) {
+  return band_energy(s, 0.0, std::numeric_limits<double>::infinity());
+}
+
+}  // namespace sift::hht

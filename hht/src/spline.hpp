@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Envelope interpolants as piecewise cubics on caller-owned storage (no allocation per call).
+// Segment j covers [t_j, t_{j+1}) and is y = v_j + s (b_j + s (c_j + s d_j)), s = x - t_j; the
+// first and last segments extend beyond the end knots.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "sift/hht/options.hpp"
+
+namespace sift::hht::detail {
+
+class PiecewiseCubic {
+ public:
+  /// Room for up to `capacity` knots.
+  explicit PiecewiseCubic(std::size_t capacity = 0) { reserve(capacity); }
+  void reserve(std::size_t capacity);
+
+  /// Builds the interpolant through (t[i], v[i]), i < m, m >= 1, t strictly increasing. The
+  /// knot arrays are referenced, not copied: they must outlive the evaluations.
+  void build(Spline kind, const double* t, const double* v, std::size_t m);
+
+  [[nodiscard]] std::size_t knots() const noexcept { return m_; }
+  /// Number of segments, max(m - 1, 1).
+  [[nodiscard]] std::size_t segments() const noexcept { return m_ > 1 ? m_ - 1 : 1; }
+  [[nodiscard]] const double* t() const noexcept { return t_; }
+  [[nodiscard]] const double* a() const noexcept { return v_; }
+  [[nodiscard]] const double* b() const noexcept { return b_.data(); }
+  [[nodiscard]] const double* c() const noexcept { return c_.data(); }
+  [[nodiscard]] const double* d() const noexcept { return d_.data(); }
+
+  /// Value at x (binary search; for tests and one-off use, not for the sifting loop).
+  [[nodiscard]] double operator()(double x) const noexcept;
+
+ private:
+  void build_cubic(bool not_a_knot);
+  void build_parabola();
+  void build_hermite_from_slopes();  // slopes in b_
+  void pchip_slopes();
+  void akima_slopes();
+
+  const double* t_ = nullptr;
+  const double* v_ = nullptr;
+  std::size_t m_ = 0;
+  std::vector<double> b_, c_, d_;
+};
+
+}  // namespace sift::hht::detail
