@@ -13,7 +13,7 @@ target_compile_definitions(sift_cli_core PUBLIC SIFT_VERSION="${PROJECT_VERSION}
 target_link_libraries(sift_cli_core
   PUBLIC sift::fft sift::hht sift::sim CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
          PkgConfig::CAIRO
-  PRIVATE PkgConfig::SNDFILE)
+  PRIVATE PkgConfig::SNDFILE PkgConfig::FONTCONFIG)
 sift_target_warnings(sift_cli_core)
 
 file(GLOB SIFT_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/commands/*.cpp)
