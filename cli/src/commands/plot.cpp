@@ -67,51 +67,35 @@ bool parse_double(const std::string& s, double& v) {
   return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(v);
 }
 
+bool is_x_name(const std::string& name) {
+  const std::string n = lower(name);
+  return n == "t" || n == "t_s" || n.rfind("time", 0) == 0;
+}
+
+/// A saved result as a table: a time column (any spacing: tracks may be irregular) or, for
+/// spectra and Campbell maps, the first column is x; a single column is drawn against its index.
 Data load(const std::string& path) {
   std::string ext = lower(path.size() >= 4 ? path.substr(path.size() - 4) : path);
   if (ext != ".csv" && ext != ".npy") {
     throw InputError(fmt::format("{}: sift plot reads .csv or .npy results", path));
   }
-  sift::cli::ReadOptions ro;
-  ro.allow_nonfinite = true;  // NaN cells are drawn grey
-  sift::cli::Signal s;
-  bool has_time = true;
-  try {
-    s = sift::cli::read_signal(path, ro);
-  } catch (const InputError& first) {
-    // No time column (a spectrum, a Campbell map): read every column, the first becomes x.
-    ro.sample_rate = 1.0;
-    try {
-      s = sift::cli::read_signal(path, ro);
-    } catch (const InputError&) {
-      throw first;
-    }
-    if (s.start_time) throw first;
-    has_time = false;
-  }
+  sift::cli::Table t = sift::cli::read_table(path);  // NaN cells are kept and drawn grey
   Data d;
-  if (has_time) {
-    d.x_name = "time_s";
-    d.x.resize(s.frames());
-    const double t0 = s.start_time.value_or(0.0);
-    for (std::size_t i = 0; i < d.x.size(); ++i) {
-      d.x[i] = t0 + static_cast<double>(i) / s.sample_rate;
-    }
-    d.names = s.channel_names;
-    d.columns = std::move(s.channels);
-  } else if (s.channels.size() >= 2) {
-    d.x_name = s.channel_names.front();
-    d.x = std::move(s.channels.front());
-    d.names.assign(s.channel_names.begin() + 1, s.channel_names.end());
-    d.columns.assign(std::make_move_iterator(s.channels.begin() + 1),
-                     std::make_move_iterator(s.channels.end()));
+  if (t.columns.size() >= 2 || (!t.names.empty() && is_x_name(t.names.front()))) {
+    d.x_name = t.names.front();
+    d.x = std::move(t.columns.front());
+    d.names.assign(t.names.begin() + 1, t.names.end());
+    d.columns.assign(std::make_move_iterator(t.columns.begin() + 1),
+                     std::make_move_iterator(t.columns.end()));
   } else {
     d.x_name = "sample";
-    d.x.resize(s.frames());
+    d.x.resize(t.rows());
     for (std::size_t i = 0; i < d.x.size(); ++i) d.x[i] = static_cast<double>(i);
-    d.names = s.channel_names;
-    d.columns = std::move(s.channels);
+    d.names = std::move(t.names);
+    d.columns = std::move(t.columns);
   }
+  if (d.columns.empty())
+    throw InputError(fmt::format("{}: only an x column, nothing to draw", path));
   return d;
 }
 

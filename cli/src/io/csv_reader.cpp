@@ -93,7 +93,18 @@ bool is_time_name(std::string name) {
 
 }  // namespace
 
-Signal parse_csv(const std::string& text, const std::string& name, const ReadOptions& opts) {
+namespace {
+
+/// The cells of a CSV text: header names (or col1..colN), numeric columns, and the file line
+/// of each data row. No interpretation of what the columns mean.
+struct CsvGrid {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> columns;
+  std::vector<std::size_t> row_line;
+  bool has_header = false;
+};
+
+CsvGrid parse_grid(const std::string& text, const std::string& name) {
   std::vector<std::string_view> cells;
   std::vector<std::string> header;
   std::vector<std::vector<double>> columns;
@@ -154,10 +165,26 @@ Signal parse_csv(const std::string& text, const std::string& name, const ReadOpt
   if (header.empty()) {
     for (std::size_t c = 0; c < width; ++c) header.push_back(fmt::format("col{}", c + 1));
   }
+  return {std::move(header), std::move(columns), std::move(row_line), has_header};
+}
+
+}  // namespace
+
+Table parse_csv_table(const std::string& text, const std::string& name) {
+  CsvGrid g = parse_grid(text, name);
+  return {std::move(g.header), std::move(g.columns)};
+}
+
+Signal parse_csv(const std::string& text, const std::string& name, const ReadOptions& opts) {
+  CsvGrid g = parse_grid(text, name);
+  auto& header = g.header;
+  auto& columns = g.columns;
+  const auto& row_line = g.row_line;
+  const std::size_t width = header.size();
 
   // Which column, if any, is time?
   std::optional<std::size_t> time_col;
-  if (has_header) {
+  if (g.has_header) {
     for (std::size_t c = 0; c < width; ++c) {
       if (is_time_name(header[c])) {
         time_col = c;
@@ -220,13 +247,17 @@ Signal parse_csv(const std::string& text, const std::string& name, const ReadOpt
   return s;
 }
 
-Signal read_csv(const std::string& path, const ReadOptions& opts) {
+std::string read_text_file(const std::string& path) {
   check_readable(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open", path));
   std::ostringstream ss;
   ss << in.rdbuf();
-  return parse_csv(ss.str(), path, opts);
+  return ss.str();
+}
+
+Signal read_csv(const std::string& path, const ReadOptions& opts) {
+  return parse_csv(read_text_file(path), path, opts);
 }
 
 }  // namespace sift::cli

@@ -14,21 +14,11 @@
 #include "io/paths.hpp"
 
 namespace sift::cli {
-namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open", path));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 Signal read_npy(const std::string& path, const ReadOptions& opts) {
   check_readable(path);
-  const NpyArray a = parse_npy(slurp(path), path);
+  const NpyArray a = parse_npy(read_text_file(path), path);
   Signal s;
   s.path = path;
   s.format = "NPY";
@@ -72,6 +62,33 @@ Signal read_npy(const std::string& path, const ReadOptions& opts) {
   if (first == 1) s.start_time = a.at(0, 0);
   if (s.channels.empty()) throw InputError(fmt::format("{}: only a time column", path));
   return s;
+}
+
+Table read_table(const std::string& path) {
+  const std::string ext = extension_of(path);
+  if (ext == ".npy") {
+    const NpyArray a = parse_npy(read_text_file(path), path);
+    const std::size_t rows = a.shape[0];
+    const std::size_t cols = a.shape.size() == 2 ? a.shape[1] : 1;
+    std::vector<std::string> names;
+    if (std::ifstream in(path + ".json"); in) {
+      const auto j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+      if (j.is_object() && j.contains("columns") && j["columns"].is_array() &&
+          j["columns"].size() == cols) {
+        for (const auto& n : j["columns"])
+          names.push_back(n.is_string() ? n.get<std::string>() : "");
+      }
+    }
+    Table t;
+    for (std::size_t c = 0; c < cols; ++c) {
+      t.names.push_back(names.empty() ? fmt::format("col{}", c + 1) : names[c]);
+      std::vector<double> col(rows);
+      for (std::size_t r = 0; r < rows; ++r) col[r] = a.at(r, c);
+      t.columns.push_back(std::move(col));
+    }
+    return t;
+  }
+  return parse_csv_table(read_text_file(path), path);
 }
 
 Signal read_signal(const std::string& path, const ReadOptions& opts) {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "io/table.hpp"
+
 namespace sift::cli {
 
 /// A multi-channel signal as read from a file: double samples, channel-major.
@@ -46,6 +48,14 @@ struct ReadOptions {
 /// CSV from memory (the fuzzer's entry point); `name` is used in messages.
 [[nodiscard]] Signal parse_csv(const std::string& text, const std::string& name,
                                const ReadOptions& opts = {});
+/// A table of named columns as stored, with no time-axis rules (for `sift plot` of saved
+/// results, whose x column need not be uniform): CSV by the same cell rules as read_csv, NPY
+/// with the column names of its side file.
+[[nodiscard]] Table read_table(const std::string& path);
+[[nodiscard]] Table parse_csv_table(const std::string& text, const std::string& name);
+/// The whole file as bytes; InputError when it is missing, a folder, unreadable or empty.
+[[nodiscard]] std::string read_text_file(const std::string& path);
+
 /// A 1-D or 2-D `<f8` NPY array: 1-D is one channel, 2-D is samples x channels.
 [[nodiscard]] Signal read_npy(const std::string& path, const ReadOptions& opts = {});
 

@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "io/table.hpp"
+
 namespace sift::cli {
 
 /// What produced an output: written as '#' lines at the top of a CSV and as "provenance" in
@@ -17,15 +19,6 @@ namespace sift::cli {
 struct Provenance {
   std::string command_line;                                     ///< argv as typed
   std::vector<std::pair<std::string, std::string>> parameters;  ///< every option and its value
-};
-
-/// Named columns of equal length (column-major): the common shape of a time series result.
-struct Table {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> columns;
-  [[nodiscard]] std::size_t rows() const noexcept {
-    return columns.empty() ? 0 : columns.front().size();
-  }
 };
 
 /// Sample encodings for audio output.
