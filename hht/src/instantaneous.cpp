@@ -255,12 +255,17 @@ Normalised normalise(std::span<const double> imf, const InstantaneousOptions& op
     std::fill(r.amplitude.begin(), r.amplitude.end(), 0.0);
     return r;
   }
-  // The envelope never drops below 1e-12 of the first pass's scale: x / e stays finite.
-  double floor = 1e-12 * peak;
+  // The envelope never drops below 1e-6 of the scale of the pass (the peak, then 1): parts of
+  // the IMF a million times weaker than its peak are left unnormalised rather than blown up
+  // (they are flagged kLowAmplitude anyway).
+  double floor = 1e-6 * peak;
   std::vector<double> env;
   for (unsigned it = 0; it < opts.normalisation_iterations; ++it) {
     const auto ext = detail::refined_extrema(r.fm);
     detail::abs_envelope(r.fm, ext, opts.envelope_spline, floor, env);
+    // Where the spline undershoots |fm| (few extrema, sharp amplitude changes) the envelope
+    // is raised to |fm| itself: the quotient never exceeds 1 and the product never blows up.
+    for (std::size_t i = 0; i < n; ++i) env[i] = std::max(env[i], std::abs(r.fm[i]));
     double dev = 0.0;
     for (double e : env) dev = std::max(dev, std::abs(e - 1.0));
     if (dev <= opts.normalisation_tolerance) break;
@@ -269,7 +274,7 @@ Normalised normalise(std::span<const double> imf, const InstantaneousOptions& op
       r.amplitude[i] *= env[i];
     }
     ++r.iterations;
-    floor = 1e-12;
+    floor = 1e-6;
   }
   for (double& v : r.fm) v = std::clamp(v, -1.0, 1.0);
   return r;

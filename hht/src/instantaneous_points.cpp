@@ -28,7 +28,10 @@ CriticalPoint refine(std::span<const double> x, std::size_t i, int quarter) {
       const double w = std::acos(c);
       const double b = (yp - ym) / (2.0 * std::sin(w));
       const double tau = std::atan(b / y0) / w;
-      if (std::abs(tau) <= 0.5) {
+      // A sinusoid sampled at 3 or more points a period has |w tau| <= w / 2 <= pi / 3, so
+      // |A| = |y0| / cos(w tau) <= 2 |y0|; a fit above that (a cusp, a step beside the
+      // extremum) is not a cosine.
+      if (std::abs(tau) <= 0.5 && std::hypot(y0, b) <= 2.0 * std::abs(y0)) {
         p.pos += tau;
         p.value = std::copysign(std::hypot(y0, b), y0);
         return p;

@@ -230,6 +230,31 @@ TEST(InstantaneousTest, NormalisationGivesUnitFmPartAndProductEnvelope) {
   EXPECT_LT(worst, 1e-5);
 }
 
+TEST(InstantaneousTest, NormalisedAmplitudeStaysBoundedOnASlowImf) {
+  // 0.6 Hz over 4 s: five extrema. The envelope is never taken below |fm|, so the amplitude
+  // stays at the tone's 1 (before that rule the spline's dips made it overflow).
+  const auto slow = sift::test::tone(kN, kFs, 0.6);
+  for (FrequencyMethod m : {FrequencyMethod::nht, FrequencyMethod::dq}) {
+    const auto t = instantaneous(slow, options(m));
+    for (std::size_t i = 0; i < kN; ++i) {
+      ASSERT_TRUE(std::isfinite(t.amplitude[i])) << i;
+      ASSERT_LE(t.amplitude[i], 1.0 + 1e-6) << i;
+    }
+  }
+}
+
+// KNOWN DEFECT (reported to the lead, not yet fixed): a tone that drops by 1e9 at one sample
+// gives an NHT/DQ amplitude of 3e5 ten samples before the step (the normalisation passes
+// compound there). Enable once fixed.
+TEST(InstantaneousTest, DISABLED_NormalisedAmplitudeStaysBoundedAtAnAmplitudeStep) {
+  auto x = sift::test::tone(kN, kFs, 25.0);
+  for (std::size_t i = kN / 2; i < kN; ++i) x[i] *= 1e-9;
+  for (FrequencyMethod m : {FrequencyMethod::nht, FrequencyMethod::dq}) {
+    const auto t = instantaneous(x, options(m));
+    for (std::size_t i = 0; i < kN; ++i) ASSERT_LE(t.amplitude[i], 2.0) << i;
+  }
+}
+
 TEST(InstantaneousTest, MatrixFormMatchesColumnByColumn) {
   Eigen::MatrixXd imfs(500, 2);
   const auto a = sift::test::tone(500, kFs, 100.0);

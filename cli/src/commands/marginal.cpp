@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// `sift marginal IN`: the marginal Hilbert spectrum of one channel, freq_hz,<value> per bin
+// (time mean: for energy, the bins sum to the mean instantaneous energy), to -o or stdout.
+// --energy FILE also writes the instantaneous energy against time (time_s,energy), and the
+// energy inside --band LO:HI as a third column.
+#include <fmt/core.h>
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/command.hpp"
+#include "core/emd_options.hpp"
+#include "core/errors.hpp"
+#include "core/options.hpp"
+#include "io/writers.hpp"
+
+namespace {
+
+namespace hht = sift::hht;
+
+struct Args {
+  sift::cli::InputArgs in;
+  sift::cli::EmdArgs emd;
+  sift::cli::SpectrumArgs spectrum;
+  std::string band;
+  std::string energy;
+  std::string output;
+};
+
+void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
+  if (!a.output.empty()) sift::cli::check_writable(a.output);
+  if (!a.energy.empty()) sift::cli::check_writable(a.energy);
+  if (!a.energy.empty() && a.spectrum.value != "energy") {
+    throw sift::cli::InputError("--energy needs --value energy");
+  }
+  std::optional<sift::cli::Band> band;
+  if (!a.band.empty()) band = sift::cli::parse_band(a.band, "--band");
+  const sift::cli::Channel ch = sift::cli::load_input(a.in);
+  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g);
+  const auto m = hht::marginal_spectrum(r.spectrum);
+  const sift::cli::Provenance prov = sift::cli::provenance(cmd, g);
+  const std::string value_name = a.spectrum.value;
+  if (a.output.empty()) {
+    fmt::print("freq_hz,{}\n", value_name);
+    for (std::size_t b = 0; b < m.freqs.size(); ++b) {
+      fmt::print("{:.17g},{:.17g}\n", m.freqs[b], m.values[b]);
+    }
+  } else {
+    sift::cli::write_table(a.output, {{"freq_hz", value_name}, {m.freqs, m.values}}, prov);
+  }
+  if (!a.energy.empty()) {
+    sift::cli::Table t{{"time_s", "energy"},
+                       {r.spectrum.times, hht::instantaneous_energy(r.spectrum)}};
+    for (double& v : t.columns[0]) v += ch.start_time.value_or(0.0);
+    if (band) {
+      const double hi = band->hi > 0.0 ? band->hi : std::numeric_limits<double>::infinity();
+      t.names.push_back("band_energy");
+      t.columns.push_back(hht::band_energy(r.spectrum, band->lo, hi));
+    }
+    sift::cli::write_table(a.energy, t, prov);
+  }
+}
+
+void setup(CLI::App& app, sift::cli::Globals& g) {
+  auto* cmd = app.add_subcommand(
+      "marginal", "Marginal Hilbert spectrum (and instantaneous / band energy against time)");
+  auto a = std::make_shared<Args>();
+  sift::cli::add_input_options(cmd, a->in);
+  sift::cli::add_emd_options(cmd, a->emd);
+  sift::cli::add_spectrum_options(cmd, a->spectrum);
+  cmd->add_option("--energy", a->energy,
+                  "Also write time_s,energy[,band_energy] per time step to FILE");
+  cmd->add_option("--band", a->band, "LO:HI in Hz for the band_energy column of --energy");
+  cmd->add_option("-o,--output", a->output, "marginal.csv | marginal.npy (default: stdout)");
+  cmd->callback([cmd, a, &g] { run(cmd, *a, g); });
+}
+
+const sift::cli::Registrar reg{"marginal", 32, &setup};
+
+}  // namespace

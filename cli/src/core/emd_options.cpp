@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "core/emd_options.hpp"
+
+#include <fmt/core.h>
+
+#include <charconv>
+#include <cmath>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/progress.hpp"
+#include "sift/hht/emd.hpp"
+#include "sift/hht/presets.hpp"
+
+namespace sift::cli {
+namespace {
+
+// Comma-separated numbers of a --stop value; InputError naming the whole spec otherwise.
+std::vector<double> numbers_of(const std::string& list, const std::string& spec) {
+  std::vector<double> out;
+  std::string_view rest(list);
+  while (true) {
+    const auto comma = rest.find(',');
+    const std::string_view item = rest.substr(0, comma);
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() ||
+        !std::isfinite(v)) {
+      throw InputError(fmt::format("--stop '{}': '{}' is not a number", spec, item));
+    }
+    out.push_back(v);
+    if (comma == std::string_view::npos) return out;
+    rest.remove_prefix(comma + 1);
+  }
+}
+
+void apply_stop_rule(const std::string& spec, hht::SiftingOptions& s) {
+  const auto colon = spec.find(':');
+  const auto usage = [&] {
+    return InputError(fmt::format(
+        "--stop '{}': write fixed:N, snumber:S, sd:THRESHOLD or rilling:THETA1,THETA2,ALPHA",
+        spec));
+  };
+  if (colon == std::string::npos || colon + 1 == spec.size()) throw usage();
+  const std::string kind = spec.substr(0, colon);
+  const std::vector<double> v = numbers_of(spec.substr(colon + 1), spec);
+  const bool whole = v.size() == 1 && v[0] >= 1.0 && v[0] < 1e9 && v[0] == std::floor(v[0]);
+  if (kind == "fixed" && whole) {
+    s.rule = hht::StopRule::fixed;
+    s.fixed_siftings = static_cast<unsigned>(v[0]);
+    s.max_siftings = std::max(s.max_siftings, s.fixed_siftings);
+  } else if (kind == "snumber" && whole) {
+    s.rule = hht::StopRule::s_number;
+    s.s_number = static_cast<unsigned>(v[0]);
+  } else if (kind == "sd" && v.size() == 1) {
+    s.rule = hht::StopRule::cauchy_sd;
+    s.sd_threshold = v[0];
+  } else if (kind == "rilling" && v.size() == 3) {
+    s.rule = hht::StopRule::rilling;
+    s.theta1 = v[0];
+    s.theta2 = v[1];
+    s.alpha = v[2];
+  } else {
+    throw usage();
+  }
+}
+
+template <class E>
+E pick(const std::string& option, const std::string& value,
+       std::initializer_list<std::pair<const char*, E>> names) {
+  std::string known;
+  for (const auto& [name, e] : names) {
+    if (value == name) return e;
+    known += known.empty() ? name : std::string(", ") + name;
+  }
+  throw InputError(fmt::format("{} '{}': use one of {}", option, value, known));
+}
+
+}  // namespace
+
+void add_emd_options(CLI::App* cmd, EmdArgs& a, const std::string& method_flag) {
+  cmd->add_option(method_flag, a.method, "Decomposition: emd | eemd | ceemdan | iceemdan");
+  cmd->add_option("--preset", a.preset,
+                  "EMD settings of another tool: default | rilling | pyemd | libeemd | matlab "
+                  "(docs/conventions-emd.md); the options below override it");
+  cmd->add_option("--max-imfs", a.max_imfs,
+                  "Most IMFs (default: the preset's; 0 = floor(log2 n) - 1)");
+  cmd->add_option("--stop", a.stop,
+                  "Sifting stop: fixed:10 | snumber:4 | sd:0.2 | rilling:0.05,0.5,0.05");
+  cmd->add_option("--spline", a.spline, "Envelope spline: not-a-knot | natural | pchip | akima");
+  cmd->add_option("--boundary", a.boundary, "mirror | linear | none | antisymmetric");
+  cmd->add_option("--ensemble", a.ensemble, "Ensemble size (eemd/ceemdan/iceemdan)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--noise", a.noise, "Noise std relative to std(x)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", a.seed, "Noise seed: member i uses stream (seed, i)");
+  cmd->add_option("--threads", a.threads, "Worker threads, 0 = all (results do not depend on it)");
+}
+
+hht::EmdOptions emd_options(const EmdArgs& a) {
+  hht::EmdOptions eo = hht::preset(a.preset);
+  if (a.max_imfs) eo.max_imfs = *a.max_imfs;
+  if (!a.stop.empty()) apply_stop_rule(a.stop, eo.sifting);
+  if (!a.spline.empty()) {
+    eo.spline = pick<hht::Spline>("--spline", a.spline,
+                                  {{"not-a-knot", hht::Spline::not_a_knot},
+                                   {"natural", hht::Spline::natural},
+                                   {"pchip", hht::Spline::pchip},
+                                   {"akima", hht::Spline::akima}});
+  }
+  if (!a.boundary.empty()) {
+    eo.boundary = pick<hht::Boundary>("--boundary", a.boundary,
+                                      {{"mirror", hht::Boundary::mirror},
+                                       {"linear", hht::Boundary::linear_extrapolation},
+                                       {"none", hht::Boundary::none},
+                                       {"antisymmetric", hht::Boundary::antisymmetric}});
+  }
+  eo.validate();
+  return eo;
+}
+
+hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const Globals& g) {
+  enum class Kind { emd, eemd, ceemdan, iceemdan };
+  const Kind kind = pick<Kind>("--method", a.method,
+                               {{"emd", Kind::emd},
+                                {"eemd", Kind::eemd},
+                                {"ceemdan", Kind::ceemdan},
+                                {"iceemdan", Kind::iceemdan}});
+  const hht::EmdOptions eo = emd_options(a);
+  if (kind == Kind::emd) return hht::emd(x, eo);
+  // The progress callback counts members (EEMD) or members x stages; the bar's total is an
+  // upper bound for the latter (the automatic IMF count).
+  std::size_t stages = 1;
+  for (std::size_t m = x.size(); m > 3; m >>= 1) ++stages;
+  const std::size_t total = kind == Kind::eemd ? a.ensemble : a.ensemble * stages;
+  Progress bar(a.method, total, Progress::wanted(g.quiet));
+  hht::EnsembleOptions o{.emd = eo,
+                         .ensemble_size = a.ensemble,
+                         .noise_strength = a.noise,
+                         .seed = a.seed,
+                         .threads = a.threads,
+                         .progress = [&bar](std::size_t done, std::size_t) { bar.update(done); }};
+  hht::Decomposition d = kind == Kind::eemd      ? hht::eemd(x, o)
+                         : kind == Kind::ceemdan ? hht::ceemdan(x, o)
+                                                 : hht::iceemdan(x, o);
+  bar.finish();
+  return d;
+}
+
+void add_spectrum_options(CLI::App* cmd, SpectrumArgs& a) {
+  cmd->add_option("--if", a.if_method,
+                  "Instantaneous frequency: analytic | nht | dq | gzc (docs/conventions-hht.md)");
+  cmd->add_option("--bins", a.bins, "Frequency bins")->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--fmin", a.fmin, "Lowest bin edge, Hz (> 0 with --log)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--fmax", a.fmax, "Highest bin edge, Hz (0 = fs/2)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--log", a.log, "Logarithmic frequency bins");
+  cmd->add_option("--value", a.value, "What a cell holds: energy (a^2/2) | amplitude (a)");
+  cmd->add_option("--decimate", a.decimate,
+                  "Samples per time step, averaged (0 = about 2000 steps)");
+  cmd->add_flag("--keep-unreliable", a.keep_unreliable,
+                "Also accumulate samples flagged unreliable (ends, negative frequency, "
+                "amplitude near zero)");
+}
+
+hht::InstantaneousOptions instantaneous_options(const SpectrumArgs& a, double fs) {
+  hht::InstantaneousOptions o;
+  try {
+    o.method = hht::parse_frequency_method(a.if_method);
+  } catch (const std::invalid_argument&) {
+    throw InputError(fmt::format("--if '{}': use analytic, nht, dq or gzc", a.if_method));
+  }
+  o.sample_rate = fs;
+  return o;
+}
+
+hht::HilbertSpectrumOptions spectrum_options(const SpectrumArgs& a, std::size_t n) {
+  hht::HilbertSpectrumOptions o;
+  o.grid = {a.fmin, a.fmax, a.bins, a.log ? hht::FrequencyScale::log : hht::FrequencyScale::linear};
+  if (a.log && a.fmin <= 0.0) throw InputError("--log needs --fmin above 0 Hz");
+  o.value = pick<hht::SpectrumValue>(
+      "--value", a.value,
+      {{"energy", hht::SpectrumValue::energy}, {"amplitude", hht::SpectrumValue::amplitude}});
+  o.decimation = a.decimate > 0 ? a.decimate : std::max<std::size_t>(1, (n + 1999) / 2000);
+  o.exclude = a.keep_unreliable ? std::uint8_t{0} : hht::kUnreliable;
+  return o;
+}
+
+HhtRun run_hht(const Channel& ch, const EmdArgs& e, const SpectrumArgs& s, const Globals& g) {
+  const auto io = instantaneous_options(s, ch.sample_rate);
+  const auto so = spectrum_options(s, ch.samples.size());
+  if (so.grid.fmax != 0.0 && so.grid.fmax <= so.grid.fmin) {
+    throw InputError(fmt::format("--fmax {} must be above --fmin {}", so.grid.fmax, so.grid.fmin));
+  }
+  HhtRun r;
+  r.decomposition = decompose(ch.samples, e, g);
+  r.instantaneous = hht::instantaneous(r.decomposition, io);
+  r.spectrum = hht::hilbert_spectrum(r.instantaneous, so);
+  return r;
+}
+
+}  // namespace sift::cli

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The option groups of the EMD/HHT pipeline, shared by every command that decomposes a signal
+// (sift hht, marginal, dominant; sift emd can adopt them): the decomposition (method, preset,
+// stop rule, spline, boundary, ensemble) and the Hilbert spectrum (--if, the frequency grid,
+// decimation).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "core/command.hpp"
+#include "io/signal.hpp"
+#include "sift/hht/decomposition.hpp"
+#include "sift/hht/instantaneous.hpp"
+#include "sift/hht/options.hpp"
+#include "sift/hht/spectrum.hpp"
+
+namespace sift::cli {
+
+/// What `sift emd` takes: --method (or another name), --preset, --max-imfs, --stop,
+/// --spline, --boundary, --ensemble, --noise, --seed, --threads.
+struct EmdArgs {
+  std::string method = "emd";  ///< emd | eemd | ceemdan | iceemdan
+  std::string preset = "default";
+  std::optional<std::size_t> max_imfs;
+  std::string stop;      ///< fixed:N | snumber:S | sd:T | rilling:T1,T2,A; empty = the preset's
+  std::string spline;    ///< not-a-knot | natural | pchip | akima; empty = the preset's
+  std::string boundary;  ///< mirror | linear | none | antisymmetric; empty = the preset's
+  std::size_t ensemble = 100;
+  double noise = 0.2;
+  std::uint64_t seed = 0;
+  std::size_t threads = 1;
+};
+
+/// Adds the decomposition options to `cmd`; `method_flag` names the method option (a command
+/// whose --method means something else passes e.g. "--emd-method").
+void add_emd_options(CLI::App* cmd, EmdArgs& a, const std::string& method_flag = "--method");
+/// The EMD options the arguments select (preset, then overrides), validated; InputError on a
+/// malformed value.
+[[nodiscard]] hht::EmdOptions emd_options(const EmdArgs& a);
+/// Decomposes x with the chosen method; ensembles draw a progress bar unless quiet.
+[[nodiscard]] hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a,
+                                           const Globals& g);
+
+/// --if, --bins, --fmin, --fmax, --log, --value, --decimate, --keep-unreliable.
+struct SpectrumArgs {
+  std::string if_method = "analytic";
+  std::size_t bins = 256;
+  double fmin = 0.0;
+  double fmax = 0.0;  ///< 0 = fs / 2
+  bool log = false;
+  std::string value = "energy";
+  std::size_t decimate = 0;  ///< 0 = automatic: about 2000 time steps
+  bool keep_unreliable = false;
+};
+void add_spectrum_options(CLI::App* cmd, SpectrumArgs& a);
+[[nodiscard]] hht::InstantaneousOptions instantaneous_options(const SpectrumArgs& a, double fs);
+/// The spectrum options for n samples (resolves the automatic decimation).
+[[nodiscard]] hht::HilbertSpectrumOptions spectrum_options(const SpectrumArgs& a, std::size_t n);
+
+/// A channel through the whole pipeline: decomposition, instantaneous attributes, spectrum.
+struct HhtRun {
+  hht::Decomposition decomposition;
+  hht::Instantaneous instantaneous;
+  hht::HilbertSpectrum spectrum;
+};
+[[nodiscard]] HhtRun run_hht(const Channel& ch, const EmdArgs& e, const SpectrumArgs& s,
+                             const Globals& g);
+
+}  // namespace sift::cli
