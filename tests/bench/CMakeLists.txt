@@ -8,7 +8,7 @@ foreach(module fft hht sim)
     target_link_libraries(bench_${module} PRIVATE sift::${module} benchmark::benchmark_main)
     sift_target_warnings(bench_${module})
     add_test(NAME BenchSmoke.${module} COMMAND bench_${module} --benchmark_min_time=0.001
-                                               --benchmark_filter=.*/(1024|4096)$|^[^/]*$)
+                                               "--benchmark_filter=.*/(1024|4096)$|^[^/]*$")
     set_tests_properties(BenchSmoke.${module} PROPERTIES LABELS bench TIMEOUT 300)
   endif()
 endforeach()

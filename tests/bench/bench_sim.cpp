@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // sim benchmarks. BM_Sim_Sweep30s is the figure of docs/performance.md: a 30 s engine sweep
-// (1500 -> 4500 rpm, 2nd gear, absorber on J2 in the modified scheme) with output at 10 kHz;
-// counters: real-time factor and RHS / Jacobian evaluations per simulated second.
-// BM_Sim_SweepShort is a 0.25 s version cheap enough for the ctest smoke run.
+// (1500 -> 4500 rpm, 2nd gear, absorber on J2 in the modified scheme: dct::benchmark_sweep)
+// with output at 10 kHz; counters: real-time factor and RHS / Jacobian evaluations per
+// simulated second. BM_Sim_SweepShort is a 0.25 s version cheap enough for the ctest smoke run.
 #include <benchmark/benchmark.h>
 
 #include "sift/sim/sim.hpp"
@@ -12,23 +12,10 @@ namespace {
 using namespace sift::sim;
 
 void run_sweep(benchmark::State& state, double seconds) {
-  const dct::Parameters p;
-  Network net = dct::gear_network(p, 2);
-  Absorber a = p.absorber;
-  a.node = "J2";
-  a.tuning.scheme = TuningScheme::modified;
-  net.absorbers = {a};
-  Drive d;
-  d.speed.mode = SpeedMode::ramp;
-  d.speed.rpm = 1500.0;
-  d.speed.rpm_end = 4500.0;
-  d.speed.ramp_end = seconds;
-  SolverOptions o;
-  o.t_end = seconds;
-  o.output_rate = 10000.0;
+  const dct::Scenario s = dct::benchmark_sweep(seconds);
   SolverStats stats;
   for (auto _ : state) {
-    SimResult r = simulate(net, d, o);
+    SimResult r = simulate(s.network, s.drive, s.options);
     if (!r.ok()) state.SkipWithError(r.message.c_str());
     stats = r.stats;
     benchmark::DoNotOptimize(r.theta.data());

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// `sift bench emd`: EMD of white noise (10 fixed siftings per IMF, the automatic IMF count)
+// against FFTW's r2c (FFTW_ESTIMATE plan) on the same signal, in the same run. Prints, per N,
+// both times, their ratio and the nanoseconds per sample per sifting, then the exponent of EMD
+// time against N (least squares on log-log). --json gives the records.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/command.hpp"
+#include "core/errors.hpp"
+#include "io/writers.hpp"
+#include "sift/fft/plan.hpp"
+#include "sift/hht/emd.hpp"
+
+namespace {
+
+namespace hht = sift::hht;
+
+struct Args {
+  std::vector<std::size_t> sizes = {10000, 100000, 1000000};
+  double min_time = 0.5;  // seconds of repetitions per measurement
+  std::string json;
+};
+
+template <class F>
+double best_time(F&& f, double min_time) {
+  using clock = std::chrono::steady_clock;
+  double best = 1e300, spent = 0.0;
+  int reps = 0;
+  while (reps < 3 || spent < min_time) {
+    const auto t0 = clock::now();
+    f();
+    const double s = std::chrono::duration<double>(clock::now() - t0).count();
+    best = std::min(best, s);
+    spent += s;
+    ++reps;
+    if (reps > 100000) break;
+  }
+  return best;
+}
+
+void run(const Args& a, const sift::cli::Globals& g) {
+  nlohmann::json records = nlohmann::json::array();
+  std::vector<double> logn, logt;
+  if (!g.quiet) {
+    fmt::print("{:>9} {:>11} {:>11} {:>9} {:>18} {:>9}\n", "n", "emd_s", "fft_s", "ratio",
+               "ns/sample/sifting", "siftings");
+  }
+  const hht::EmdOptions opts{.sifting = {.rule = hht::StopRule::fixed, .fixed_siftings = 10}};
+  for (std::size_t n : a.sizes) {
+    if (n < 16) throw sift::cli::InputError(fmt::format("--sizes: {} is below 16", n));
+    std::mt19937_64 gen(20240607);
+    std::normal_distribution<double> nd;  // input only; its exact values do not matter
+    std::vector<double> x(n);
+    for (double& v : x) v = nd(gen);
+    std::size_t siftings = 0, imfs = 0;
+    const double emd_s = best_time(
+        [&] {
+          const hht::Decomposition d = hht::emd(x, opts);
+          siftings = 0;
+          for (const auto& s : d.stats) siftings += s.siftings;
+          imfs = d.size();
+        },
+        a.min_time);
+    const sift::fft::RealPlan plan(n);
+    std::vector<std::complex<double>> spec(plan.spectrum_size());
+    const double fft_s = best_time([&] { plan.forward(x, spec); }, a.min_time);
+    const double ns = emd_s * 1e9 / (static_cast<double>(n) * static_cast<double>(siftings));
+    records.push_back({{"n", n},
+                       {"emd_s", emd_s},
+                       {"fft_s", fft_s},
+                       {"ratio_to_fft", emd_s / fft_s},
+                       {"ns_per_sample_sift", ns},
+                       {"siftings", siftings},
+                       {"imfs", imfs}});
+    logn.push_back(std::log(static_cast<double>(n)));
+    logt.push_back(std::log(emd_s));
+    if (!g.quiet) {
+      fmt::print("{:>9} {:>11.6f} {:>11.6f} {:>9.1f} {:>18.2f} {:>9}\n", n, emd_s, fft_s,
+                 emd_s / fft_s, ns, siftings);
+    }
+  }
+  double exponent = 0.0;
+  if (logn.size() >= 2) {
+    double mx = 0.0, my = 0.0;
+    for (std::size_t i = 0; i < logn.size(); ++i) {
+      mx += logn[i];
+      my += logt[i];
+    }
+    mx /= static_cast<double>(logn.size());
+    my /= static_cast<double>(logn.size());
+    double sxy = 0.0, sxx = 0.0;
+    for (std::size_t i = 0; i < logn.size(); ++i) {
+      sxy += (logn[i] - mx) * (logt[i] - my);
+      sxx += (logn[i] - mx) * (logn[i] - mx);
+    }
+    exponent = sxy / sxx;
+  }
+  for (auto& r : records) r["time_exponent"] = exponent;
+  if (!g.quiet) fmt::print("time ~ N^{:.3f}\n", exponent);
+  if (!a.json.empty()) {
+    if (a.json == "-") {
+      fmt::print("{}\n", records.dump(2));
+    } else {
+      sift::cli::write_json(a.json, records);
+    }
+  }
+}
+
+void setup(CLI::App& bench, sift::cli::Globals& g) {
+  auto* cmd = bench.add_subcommand(
+      "emd", "EMD of white noise (10 siftings per IMF) against FFTW r2c on the same signal");
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--sizes", a->sizes, "Signal lengths")->delimiter(',');
+  cmd->add_option("--min-time", a->min_time, "Seconds of repetitions per measurement")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--json", a->json, "Write the records as JSON to FILE ('-' = stdout)");
+  cmd->callback([a, &g] { run(*a, g); });
+}
+
+const sift::cli::BenchRegistrar reg{"emd", 30, &setup};
+
+}  // namespace

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// `sift emd IN`: empirical mode decomposition (EMD, EEMD, CEEMDAN, ICEEMDAN) of one channel.
+// Writes time_s, imf_1..imf_K, residue (CSV/NPY/WAV by extension) and, with --summary, the
+// diagnostics as JSON. Ensembles draw a progress bar on stderr.
+#include <fmt/core.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "core/command.hpp"
+#include "core/emd_options.hpp"
+#include "core/errors.hpp"
+#include "core/options.hpp"
+#include "io/writers.hpp"
+#include "sift/hht/decomposition.hpp"
+
+namespace {
+
+namespace hht = sift::hht;
+
+struct Args {
+  sift::cli::InputArgs in;
+  sift::cli::EmdArgs emd;
+  std::string output;
+  std::string summary;
+};
+
+nlohmann::json summary_json(const hht::Decomposition& d, const Args& a, std::size_t n, double fs,
+                            double seconds, const sift::cli::Provenance& p) {
+  nlohmann::json imfs = nlohmann::json::array();
+  for (std::size_t k = 0; k < d.stats.size(); ++k) {
+    const auto& s = d.stats[k];
+    imfs.push_back({{"imf", k + 1},
+                    {"siftings", s.siftings},
+                    {"stop", std::string(hht::to_string(s.stop))},
+                    {"converged", s.converged},
+                    {"maxima", s.maxima},
+                    {"minima", s.minima},
+                    {"zero_crossings", s.zero_crossings},
+                    {"energy_share", s.energy_share}});
+  }
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& [k, v] : p.parameters) params[k] = v;
+  return {{"input", a.in.path},
+          {"method", a.emd.method},
+          {"preset", a.emd.preset},
+          {"samples", n},
+          {"sample_rate", fs},
+          {"imf_count", d.size()},
+          {"stop", std::string(hht::to_string(d.stop))},
+          {"all_converged", d.all_converged()},
+          {"orthogonality_index", d.orthogonality_index},
+          {"reconstruction_error", d.reconstruction_error},
+          {"elapsed_s", seconds},
+          {"imfs", imfs},
+          {"provenance", {{"command_line", p.command_line}, {"parameters", params}}}};
+}
+
+void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
+  (void)sift::cli::emd_options(a.emd);  // malformed options fail before the input is read
+  sift::cli::check_writable(a.output);
+  if (!a.summary.empty()) sift::cli::check_writable(a.summary);
+  const sift::cli::Channel ch = sift::cli::load_input(a.in);
+  const std::size_t n = ch.samples.size();
+  const auto t0 = std::chrono::steady_clock::now();
+  const hht::Decomposition d = sift::cli::decompose(ch.samples, a.emd, g);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  sift::cli::Table t;
+  t.names.push_back("time_s");
+  std::vector<double> time(n);
+  const double start = ch.start_time.value_or(0.0);
+  for (std::size_t i = 0; i < n; ++i) time[i] = start + static_cast<double>(i) / ch.sample_rate;
+  t.columns.push_back(std::move(time));
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    t.names.push_back(fmt::format("imf_{}", k + 1));
+    const auto c = d.imf(k);
+    t.columns.emplace_back(c.begin(), c.end());
+  }
+  t.names.push_back("residue");
+  t.columns.emplace_back(d.residual.data(), d.residual.data() + d.residual.size());
+  const sift::cli::Provenance prov = sift::cli::provenance(cmd, g);
+  sift::cli::write_table(a.output, t, prov, ch.sample_rate);
+  if (!a.summary.empty()) {
+    sift::cli::write_json(a.summary, summary_json(d, a, n, ch.sample_rate, seconds, prov));
+  }
+  if (!g.quiet) {
+    fmt::print(stderr, "{}: {} IMFs + residue ({}), {:.3f} s{}\n", a.emd.method, d.size(),
+               hht::to_string(d.stop), seconds,
+               d.all_converged() ? "" : "; some IMFs hit the sifting cap");
+  }
+}
+
+void setup(CLI::App& app, sift::cli::Globals& g) {
+  auto* cmd =
+      app.add_subcommand("emd", "Empirical mode decomposition: EMD, EEMD, CEEMDAN, ICEEMDAN");
+  auto a = std::make_shared<Args>();
+  sift::cli::add_input_options(cmd, a->in);
+  sift::cli::add_emd_options(cmd, a->emd);
+  cmd->add_option("-o,--output", a->output, "imfs.csv | imfs.npy | imfs.wav")->required();
+  cmd->add_option("--summary", a->summary, "Diagnostics as JSON");
+  cmd->callback([cmd, a, &g] { run(cmd, *a, g); });
+}
+
+const sift::cli::Registrar reg{"emd", 30, &setup};
+
+}  // namespace
