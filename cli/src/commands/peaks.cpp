@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// `sift peaks IN -o OUT.csv [--band LO:HI]`: the dominant-frequency track of one channel, one
+// row per STFT frame: `time_s,freq_hz,amplitude` (peak amplitude of the tone, signal units).
+// --method ridge follows one continuous ridge instead (docs/conventions-fft.md, "Peaks").
+#include "sift/fft/peaks.hpp"
+
+#include <fmt/core.h>
+
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/command.hpp"
+#include "core/errors.hpp"
+#include "core/options.hpp"
+#include "io/writers.hpp"
+#include "sift/fft/stft.hpp"
+
+namespace {
+
+namespace fft = sift::fft;
+using sift::cli::InputError;
+
+struct Args {
+  sift::cli::InputArgs in;
+  std::string output;
+  std::string band = ":";
+  std::string method = "dominant";
+  std::string interpolation = "gaussian";
+  std::size_t frame = 1024;
+  std::optional<std::size_t> hop;
+  std::optional<std::size_t> nfft;
+  std::string window = "hann";
+  double max_rate = 0.0;
+  double jump_penalty = 0.0;
+};
+
+fft::PeakInterpolation parse_interpolation(const std::string& s) {
+  if (s == "none") return fft::PeakInterpolation::none;
+  if (s == "parabolic") return fft::PeakInterpolation::parabolic;
+  if (s == "hann") return fft::PeakInterpolation::hann;
+  return fft::PeakInterpolation::gaussian;
+}
+
+void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
+  sift::cli::check_writable(a.output);
+  const auto ch = sift::cli::load_input(a.in);
+  fft::StftOptions o{.frame_size = a.frame,
+                     .hop_size = a.hop.value_or(a.frame / 4 > 0 ? a.frame / 4 : 1),
+                     .nfft = a.nfft.value_or(2 * a.frame),  // 2x padding: gaussian < 0.004 bin
+                     .sample_rate = ch.sample_rate};
+  o.window.kind = fft::parse_window(a.window);
+  o.validate();
+  const fft::MagnitudeSpectrogram s = fft::spectrogram(ch.samples, o, fft::SpectrumScaling::peak);
+  if (s.frames() == 0)
+    throw InputError(fmt::format("{}: {} samples give no frame of {} (--frame)", ch.path,
+                                 ch.samples.size(), a.frame));
+  const sift::cli::Band b = sift::cli::parse_band(a.band, "--band");
+  const fft::Band band{.fmin = b.lo,
+                       .fmax = b.hi > 0.0 ? b.hi : std::numeric_limits<double>::infinity()};
+  const fft::PeakInterpolation interp = parse_interpolation(a.interpolation);
+  const fft::Track track =
+      a.method == "ridge" ? fft::track_ridge(s, {.band = band,
+                                                 .max_rate = a.max_rate,
+                                                 .jump_penalty = a.jump_penalty,
+                                                 .interpolation = interp})
+                          : fft::dominant_frequency(s, {.band = band, .interpolation = interp});
+  sift::cli::Table t;
+  t.names = {"time_s", "freq_hz", "amplitude"};
+  t.columns = {track.times, track.freqs, track.amplitudes};
+  if (ch.start_time) {
+    for (double& v : t.columns[0]) v += *ch.start_time;
+  }
+  sift::cli::write_table(a.output, t, sift::cli::provenance(cmd, g));
+}
+
+void setup(CLI::App& app, sift::cli::Globals& g) {
+  auto* cmd = app.add_subcommand(
+      "peaks",
+      "Dominant frequency per STFT frame (or a continuous ridge): time_s,freq_hz,amplitude");
+  auto a = std::make_shared<Args>();
+  sift::cli::add_input_options(cmd, a->in);
+  cmd->add_option("-o,--output", a->output, "OUT.csv | OUT.npy | OUT.json")->required();
+  cmd->add_option("--band", a->band, "LO:HI in Hz to search, either side may be empty");
+  cmd->add_option("--method", a->method,
+                  "dominant (largest bin per frame) | ridge (continuous path, see --max-rate)")
+      ->check(CLI::IsMember({"dominant", "ridge"}));
+  cmd->add_option("--interp", a->interpolation, "none | parabolic | gaussian | hann")
+      ->check(CLI::IsMember({"none", "parabolic", "gaussian", "hann"}));
+  cmd->add_option("--frame", a->frame, "Frame length in samples");
+  cmd->add_option("--hop", a->hop, "Samples between frames [frame/4]");
+  cmd->add_option("--nfft", a->nfft, "DFT length [2 x frame: halves the interpolation error]");
+  cmd->add_option("--window", a->window, "Window (see sift stft --help)");
+  cmd->add_option("--max-rate", a->max_rate,
+                  "ridge: largest |df/dt| followed, Hz/s (0 = one bin per frame)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--jump-penalty", a->jump_penalty,
+                  "ridge: cost per squared bin of jump, in ln(amplitude)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([cmd, a, &g] { run(cmd, *a, g); });
+}
+
+const sift::cli::Registrar reg{"peaks", 22, &setup};
+
+}  // namespace

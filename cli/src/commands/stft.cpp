@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// `sift stft IN -o OUT.csv|OUT.npy`: the short-time Fourier transform of one channel.
+// CSV: header `time_s,<f0>,<f1>,...`, one row per frame, |Z| in the chosen scaling (dB with
+// --db), or `time_s,re_<f0>,im_<f0>,...` with --complex. NPY: the frames x bins matrix (frames x
+// 2 bins, re/im interleaved, with --complex) and `<OUT>.json` with the axes and provenance.
+// Conventions: docs/conventions-fft.md.
+#include "sift/fft/stft.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/command.hpp"
+#include "core/errors.hpp"
+#include "core/options.hpp"
+#include "io/writers.hpp"
+
+namespace {
+
+namespace fft = sift::fft;
+using sift::cli::InputError;
+
+struct Args {
+  sift::cli::InputArgs in;
+  std::string output;
+  std::string preset = "default";
+  std::optional<std::size_t> frame, hop, overlap, nfft;
+  std::optional<std::string> window;
+  std::optional<double> beta, alpha;
+  bool symmetric = false;
+  bool no_center = false;
+  std::optional<std::string> padding;
+  bool pad_end = false;
+  std::optional<std::string> detrend;
+  std::optional<std::string> scaling;
+  bool db = false;
+  bool complex = false;
+  double fmin = 0.0;
+  std::optional<double> fmax;
+};
+
+fft::StftOptions make_options(const Args& a, double fs) {
+  fft::StftOptions o =
+      a.preset == "scipy" ? fft::StftOptions::scipy(a.frame.value_or(256), fs) : fft::StftOptions{};
+  o.sample_rate = fs;
+  if (a.frame) o.frame_size = *a.frame;
+  if (a.hop && a.overlap) throw InputError("--hop and --overlap: give one of them, not both");
+  if (a.hop) o.hop_size = *a.hop;
+  if (a.overlap) {
+    o.hop_size = 0;
+    o.overlap = *a.overlap;
+  }
+  if (a.nfft) o.nfft = *a.nfft;
+  if (a.window) o.window.kind = fft::parse_window(*a.window);
+  if (a.beta) o.window.beta = *a.beta;
+  if (a.alpha) o.window.alpha = *a.alpha;
+  if (a.symmetric) o.window.symmetry = fft::Symmetry::symmetric;
+  if (a.no_center) o.center = false;
+  if (a.padding) o.padding = *a.padding == "zeros" ? fft::Padding::zeros : fft::Padding::reflect;
+  if (a.pad_end) o.pad_end = true;
+  if (a.detrend) o.detrend = *a.detrend == "constant" ? fft::Detrend::constant : fft::Detrend::none;
+  o.validate();  // std::invalid_argument naming the field: exit 2
+  return o;
+}
+
+/// Bins [first, last) whose frequency lies in [fmin, fmax].
+std::pair<std::size_t, std::size_t> band_bins(const std::vector<double>& freqs, double fmin,
+                                              double fmax) {
+  std::size_t first = freqs.size(), last = 0;
+  for (std::size_t b = 0; b < freqs.size(); ++b)
+    if (freqs[b] >= fmin && freqs[b] <= fmax) {
+      first = std::min(first, b);
+      last = b + 1;
+    }
+  if (first >= last)
+    throw InputError(
+        fmt::format("--fmin {} / --fmax {}: no frequency bin in that band (bins are "
+                    "{} Hz apart up to {} Hz)",
+                    fmin, fmax, freqs.size() > 1 ? freqs[1] : 0.0, freqs.back()));
+  return {first, last};
+}
+
+/// 20 log10 (amplitudes) or 10 log10 (powers), floored at 1e-30 of the unit.
+double to_db(double v, bool amplitude) {
+  const double floored = std::max(v, 1e-30);
+  return (amplitude ? 20.0 : 10.0) * std::log10(floored);
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
+  const bool npy = ends_with(a.output, ".npy");
+  if (!npy && !ends_with(a.output, ".csv"))
+    throw InputError(fmt::format("{}: write the STFT as .csv or .npy", a.output));
+  sift::cli::check_writable(a.output);
+  const auto ch = sift::cli::load_input(a.in);
+  const fft::StftOptions opts = make_options(a, ch.sample_rate);
+  const fft::SpectrumScaling scaling =
+      fft::parse_spectrum_scaling(a.scaling.value_or(a.preset == "scipy" ? "magnitude" : "peak"));
+  if (a.complex && (a.db || a.scaling))
+    throw InputError("--complex writes the complex STFT (scipy scaling): drop --db/--scaling");
+
+  const fft::Spectrogram z = fft::stft(ch.samples, opts);
+  if (z.frames() == 0)
+    throw InputError(fmt::format("{}: {} samples give no frame of {} (use --pad-end)", ch.path,
+                                 ch.samples.size(), opts.frame_size));
+  const auto [first, last] = band_bins(z.freqs, a.fmin, a.fmax.value_or(z.freqs.back()));
+  const std::size_t frames = z.frames(), bins = last - first;
+  const std::size_t per_bin = a.complex ? 2 : 1;
+
+  // frames x (bins * per_bin), row-major: the rows are the CSV rows.
+  std::vector<double> cells(frames * bins * per_bin);
+  if (a.complex) {
+    for (std::size_t k = 0; k < frames; ++k)
+      for (std::size_t b = 0; b < bins; ++b) {
+        const auto v = z.values(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(first + b));
+        cells[(k * bins + b) * 2] = v.real();
+        cells[(k * bins + b) * 2 + 1] = v.imag();
+      }
+  } else {
+    const fft::MagnitudeSpectrogram m = fft::magnitude(z, opts, scaling);
+    const bool amplitude = fft::is_amplitude(scaling);
+    for (std::size_t k = 0; k < frames; ++k)
+      for (std::size_t b = 0; b < bins; ++b) {
+        const double v =
+            m.values(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(first + b));
+        cells[k * bins + b] = a.db ? to_db(v, amplitude) : v;
+      }
+  }
+
+  const sift::cli::Provenance prov = sift::cli::provenance(cmd, g);
+  const std::vector<double> freqs(z.freqs.begin() + static_cast<std::ptrdiff_t>(first),
+                                  z.freqs.begin() + static_cast<std::ptrdiff_t>(last));
+  std::vector<double> times = z.times;
+  if (ch.start_time) {
+    for (double& t : times) t += *ch.start_time;
+  }
+  const std::string unit =
+      a.complex ? "complex (Z = DFT(w x) / sum(w))" : fft::to_string(scaling) + (a.db ? " dB" : "");
+  if (npy) {
+    Eigen::MatrixXd mat(static_cast<Eigen::Index>(frames),
+                        static_cast<Eigen::Index>(bins * per_bin));
+    for (std::size_t k = 0; k < frames; ++k)
+      for (std::size_t c = 0; c < bins * per_bin; ++c)
+        mat(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) =
+            cells[k * bins * per_bin + c];
+    sift::cli::write_npy(a.output, mat);
+    sift::cli::write_json(
+        a.output + ".json",
+        {{"layout", a.complex ? "frames x (2 bins): re, im of each bin in turn" : "frames x bins"},
+         {"values", unit},
+         {"times_s", times},
+         {"freqs_hz", freqs},
+         {"sample_rate", ch.sample_rate},
+         {"frame_size", opts.frame_size},
+         {"hop", opts.hop()},
+         {"nfft", opts.fft_size()},
+         {"provenance", sift::cli::to_json(prov)}});
+    return;
+  }
+  sift::cli::Table t;
+  t.names.push_back("time_s");
+  t.columns.push_back(times);
+  for (std::size_t b = 0; b < bins; ++b)
+    for (std::size_t c = 0; c < per_bin; ++c) {
+      const std::string f = fmt::format("{}", freqs[b]);
+      t.names.push_back(a.complex ? (c == 0 ? "re_" : "im_") + f : f);
+      std::vector<double> col(frames);
+      for (std::size_t k = 0; k < frames; ++k) col[k] = cells[(k * bins + b) * per_bin + c];
+      t.columns.push_back(std::move(col));
+    }
+  sift::cli::write_csv(a.output, t, prov);
+}
+
+void setup(CLI::App& app, sift::cli::Globals& g) {
+  auto* cmd = app.add_subcommand(
+      "stft", "Short-time Fourier transform: |Z| per frame and bin (docs/conventions-fft.md)");
+  auto a = std::make_shared<Args>();
+  sift::cli::add_input_options(cmd, a->in);
+  cmd->add_option("-o,--output", a->output, "OUT.csv (time_s,<f0>,<f1>,...) or OUT.npy (+ .json)")
+      ->required();
+  cmd->add_option("--preset", a->preset,
+                  "default | scipy (scipy.signal.stft's defaults; magnitudes then equal "
+                  "abs(scipy.signal.stft(x, fs, nperseg=FRAME)[2]).T)")
+      ->check(CLI::IsMember({"default", "scipy"}));
+  cmd->add_option("--frame", a->frame,
+                  "Frame (window) length in samples [default 1024; scipy 256]");
+  cmd->add_option("--hop", a->hop, "Samples between frames [default 256; scipy frame/2]");
+  cmd->add_option("--overlap", a->overlap, "Overlap in samples (instead of --hop)");
+  cmd->add_option("--nfft", a->nfft, "DFT length >= frame (zero padding) [default frame]");
+  cmd->add_option("--window", a->window,
+                  "rectangular | hann | hamming | blackman | blackman_harris | flat_top | kaiser | "
+                  "tukey [hann]");
+  cmd->add_option("--beta", a->beta, "Kaiser beta [8.6]");
+  cmd->add_option("--alpha", a->alpha, "Tukey alpha [0.5]");
+  cmd->add_flag("--symmetric", a->symmetric, "Symmetric window instead of periodic (DFT-even)");
+  cmd->add_flag("--no-center", a->no_center, "Frames start at sample 0 instead of being centred");
+  cmd->add_option("--padding", a->padding, "Centring pad: zeros | reflect [reflect; scipy zeros]")
+      ->check(CLI::IsMember({"zeros", "reflect"}));
+  cmd->add_flag("--pad-end", a->pad_end, "Zero-fill the tail to keep the last partial frame");
+  cmd->add_option("--detrend", a->detrend, "none | constant (subtract each frame's mean) [none]")
+      ->check(CLI::IsMember({"none", "constant"}));
+  cmd->add_option("--scaling", a->scaling,
+                  "peak | rms | power | psd | magnitude [peak; scipy magnitude]")
+      ->check(CLI::IsMember({"peak", "rms", "power", "psd", "magnitude"}));
+  cmd->add_flag("--db", a->db, "Decibels: 20 log10 of amplitudes, 10 log10 of power/psd");
+  cmd->add_flag("--complex", a->complex, "Write the complex STFT (real and imaginary parts)");
+  cmd->add_option("--fmin", a->fmin, "Lowest frequency written, Hz [0]")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--fmax", a->fmax, "Highest frequency written, Hz [fs/2]")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([cmd, a, &g] { run(cmd, *a, g); });
+}
+
+const sift::cli::Registrar reg{"stft", 20, &setup};
+
+}  // namespace
