@@ -196,7 +196,8 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, std::size_t size, const Integra
   d.check(CVodeSStolerances(d.mem.get(), opts.rtol, opts.atol), "CVodeSStolerances");
   d.check(CVodeSetMaxNumSteps(d.mem.get(), opts.max_steps), "CVodeSetMaxNumSteps");
   if (opts.max_step > 0.0) d.check(CVodeSetMaxStep(d.mem.get(), opts.max_step), "CVodeSetMaxStep");
-  d.check(CVodeSetStabLimDet(d.mem.get(), SUNTRUE), "CVodeSetStabLimDet");
+  d.check(CVodeSetStabLimDet(d.mem.get(), opts.stability_limit_detection ? SUNTRUE : SUNFALSE),
+          "CVodeSetStabLimDet");
   d.A.reset(SUNDenseMatrix(n, n, ctx));
   d.LS.reset(SUNLinSol_Dense(d.y.get(), d.A.get(), ctx));
   if (!d.A || !d.LS) throw std::runtime_error("sim: dense matrix/solver creation failed");

@@ -26,9 +26,13 @@ class OdeSystem {
 };
 
 struct IntegratorOptions {
-  double rtol = 1e-7, atol = 1e-9, max_step = 0.0;
+  double rtol = 1e-8, atol = 1e-10, max_step = 0.0;
   long max_steps = 50'000'000;
   bool analytic_jacobian = true;
+  /// CVODE's BDF stability-limit detection. Off by default: on the DCT sweep it halves the
+  /// step size (4.9 k -> 9.0 k steps per simulated second at rtol 1e-7, 10x the error-test
+  /// failures) for no gain in accuracy; see docs/performance.md.
+  bool stability_limit_detection = false;
   std::size_t roots = 0;  ///< number of event functions (all fall-through-zero only)
 };
 

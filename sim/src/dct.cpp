@@ -92,6 +92,41 @@ Network gear_network(const Parameters& p, int gear) {
   return net;
 }
 
+Drive drive(const Parameters& p, double rpm) {
+  Drive d;
+  d.engine_node = "J1";
+  d.wheel_node = "J6";
+  d.torque = p.engine;
+  d.road = p.road;
+  d.road_mode = RoadLoadMode::balance;
+  d.speed.mode = SpeedMode::constant;
+  d.speed.rpm = rpm;
+  return d;
+}
+
+Scenario sweep(const Parameters& p, int gear, double rpm_from, double rpm_to, double duration,
+               double output_rate) {
+  Scenario s{gear_network(p, gear), drive(p, rpm_from), {}};
+  s.drive.speed = {.mode = SpeedMode::ramp,
+                   .rpm = rpm_from,
+                   .rpm_end = rpm_to,
+                   .ramp_start = 0.0,
+                   .ramp_end = duration};
+  s.options.t_start = 0.0;
+  s.options.t_end = duration;
+  s.options.output_rate = output_rate;
+  return s;
+}
+
+Scenario benchmark_sweep(double duration, double output_rate) {
+  Parameters p;
+  p.absorber.node = "J2";
+  p.absorber.tuning.scheme = TuningScheme::modified;
+  p.absorber.tuning.rpm_low = 1500.0;
+  p.absorber.tuning.rpm_high = 4500.0;
+  return sweep(p, 2, 1500.0, 4500.0, duration, output_rate);
+}
+
 double shift_duration(const Parameters& p) noexcept {
   return p.clutch.torque_phase + p.clutch.inertia_phase + p.clutch.apply_ramp;
 }

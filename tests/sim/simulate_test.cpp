@@ -104,7 +104,8 @@ TEST(SimulateTest, SteadyStateAmplitudeEqualsFrf) {
   d.torque.harmonics = {{2.0, 0.1}};
   d.speed.rpm = 1800.0;
   d.road_mode = RoadLoadMode::balance;
-  SolverOptions o{.t_end = 6.0, .output_rate = 6000.0, .rtol = 1e-9, .atol = 1e-11};
+  // At the default tolerances (rtol 1e-7 used to give 1.7 % too little: docs/performance.md).
+  SolverOptions o{.t_end = 6.0, .output_rate = 6000.0};
   const SimResult r = simulate(net, d, o);
   ASSERT_TRUE(r.ok()) << r.message;
   const double f = 2.0 * 1800.0 / 60.0;
@@ -124,20 +125,9 @@ TEST(SimulateTest, SteadyStateAmplitudeEqualsFrf) {
 }
 
 TEST(SimulateTest, SweepOutputsOnAnExactGrid) {
-  const dct::Parameters p;
-  Network net = dct::gear_network(p, 2);
-  Absorber a = p.absorber;
-  a.node = "J2";
-  a.tuning.scheme = TuningScheme::modified;
-  net.absorbers = {a};
-  Drive d;
-  d.speed = {.mode = SpeedMode::ramp,
-             .rpm = 1500.0,
-             .rpm_end = 4500.0,
-             .ramp_start = 0.0,
-             .ramp_end = 1.0};
-  SolverOptions o{.t_end = 1.0, .output_rate = 10000.0, .rtol = 1e-7, .atol = 1e-9};
-  const SimResult r = simulate(net, d, o);
+  const dct::Scenario s = dct::benchmark_sweep(1.0);
+  EXPECT_EQ(s.network.absorbers.size(), 1U);
+  const SimResult r = simulate(s.network, s.drive, s.options);
   ASSERT_TRUE(r.ok()) << r.message;
   ASSERT_EQ(r.rows(), 10001U);
   for (std::size_t k = 0; k < r.rows(); ++k) ASSERT_DOUBLE_EQ(r.t[k], static_cast<double>(k) / 1e4);

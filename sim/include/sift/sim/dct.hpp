@@ -63,6 +63,27 @@ struct Parameters {
 [[nodiscard]] Network shift_network(const Parameters& p, int from, int to,
                                     std::optional<double> shift_time);
 
+/// A Drive from the configuration: p.engine's torque on J1, p.road's coefficients with the
+/// balancing road load on J6, the engine speed constant at `rpm`.
+[[nodiscard]] Drive drive(const Parameters& p, double rpm);
+
+/// What simulate() needs for one run.
+struct Scenario {
+  Network network;
+  Drive drive;
+  SolverOptions options;
+};
+
+/// An engine sweep in one gear (section 5): the prescribed engine speed ramps linearly from
+/// `rpm_from` at t = 0 to `rpm_to` at t = duration; output at `output_rate`; p.absorber is on
+/// when its node is set.
+[[nodiscard]] Scenario sweep(const Parameters& p, int gear, double rpm_from, double rpm_to,
+                             double duration, double output_rate);
+
+/// The sweep of docs/performance.md (benchmark and tests): 2nd gear, 1500 -> 4500 rpm over
+/// `duration`, the absorber on J2 in the modified scheme, default solver tolerances.
+[[nodiscard]] Scenario benchmark_sweep(double duration, double output_rate = 10000.0);
+
 /// Total duration of one shift (torque phase + inertia phase + apply ramp), s.
 [[nodiscard]] double shift_duration(const Parameters& p) noexcept;
 

@@ -14,11 +14,14 @@
 namespace sift::sim {
 
 struct SolverOptions {
-  double t_start = 0.0;                ///< s
-  double t_end = 1.0;                  ///< s, (t_start, inf)
-  double output_rate = 1000.0;         ///< Hz, (0, inf): outputs at t_start + k / output_rate
-  double rtol = 1e-7;                  ///< (0, 1)
-  double atol = 1e-9;                  ///< (0, inf), on deflections (rad) and speeds (rad/s)
+  double t_start = 0.0;         ///< s
+  double t_end = 1.0;           ///< s, (t_start, inf)
+  double output_rate = 1000.0;  ///< Hz, (0, inf): outputs at t_start + k / output_rate
+  /// (0, 1). 1e-8 with atol 1e-10 (and no stability-limit detection) is both faster and more
+  /// accurate than 1e-7/1e-9 was: the forced steady state at 1e-7 came out 1.7 % low (BDF's
+  /// numerical damping of a small ripple on a large static twist); docs/performance.md.
+  double rtol = 1e-8;
+  double atol = 1e-10;                 ///< (0, inf), on deflections (rad) and speeds (rad/s)
   double max_step = 0.0;               ///< s, 0 = no limit
   long max_steps = 50'000'000;         ///< internal steps in total, [1, inf)
   bool analytic_jacobian = true;       ///< false: CVODE difference quotients
