@@ -17,6 +17,7 @@
 #include "core/emd_options.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
+#include "core/plot_output.hpp"
 #include "io/writers.hpp"
 
 namespace {
@@ -36,6 +37,7 @@ struct Args {
   std::size_t order_bins = 200;
   std::size_t rpm_bins = 50;
   std::string output;
+  sift::cli::PlotArgs plot;
 };
 
 // A map (rows x columns) as a Table: first column `axis_name` = axis, then one column per
@@ -97,7 +99,15 @@ std::vector<double> rpm_from_manifest(const std::string& trace, const sift::cli:
 }
 
 void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
-  sift::cli::check_writable(a.output);
+  if (a.output.empty() && !a.plot.wanted()) {
+    throw InputError("sift hht: nothing to write; give -o spectrum.csv|.npy and/or --png/--svg");
+  }
+  if (!a.output.empty()) sift::cli::check_writable(a.output);
+  sift::cli::check_plot_outputs(a.plot);
+  namespace plot = sift::cli::plot;
+  const bool energy = a.spectrum.value != "amplitude";
+  const plot::ZScale zscale = energy ? plot::ZScale::power_db : plot::ZScale::amplitude_db;
+  const std::string zlabel = energy ? "energy (dB)" : "amplitude (dB)";
   sift::cli::ReadOptions ro;
   ro.sample_rate = a.in.sample_rate;
   ro.allow_nonfinite = a.in.allow_nonfinite;
@@ -117,13 +127,40 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
     oo.exclude = a.spectrum.keep_unreliable ? std::uint8_t{0} : hht::kUnreliable;
     const auto o = hht::order_spectrum(r.instantaneous, rpm, oo);
     const auto m = sift::hht::gaussian_smooth(o.values, a.smooth_time, a.smooth_freq);
-    sift::cli::write_table(a.output, map_table("rpm", o.rpm, o.orders, m), prov);
+    if (!a.output.empty()) {
+      sift::cli::write_table(a.output, map_table("rpm", o.rpm, o.orders, m), prov);
+    }
+    if (a.plot.wanted()) {
+      plot::Panel p = sift::cli::time_frequency_panel(
+          sift::cli::time_frequency_map(m, o.rpm, o.orders, zscale, a.plot, zlabel), "");
+      p.x.label = "speed (rpm)";
+      p.y.label = "engine order";
+      sift::cli::write_plot(
+          {.title = a.plot.title.empty() ? "Hilbert spectrum, engine orders of " + ch.name
+                                         : a.plot.title,
+           .panels = {std::move(p)}},
+          a.plot);
+    }
   } else {
     std::vector<double> times = r.spectrum.times;
     for (double& t : times) t += ch.start_time.value_or(0.0);
     const auto m = sift::hht::gaussian_smooth(r.spectrum.dense(), a.smooth_time, a.smooth_freq);
-    sift::cli::write_table(a.output, map_table("time_s", times, r.spectrum.grid.centres(), m),
-                           prov);
+    if (!a.output.empty()) {
+      sift::cli::write_table(a.output, map_table("time_s", times, r.spectrum.grid.centres(), m),
+                             prov);
+    }
+    if (a.plot.wanted()) {
+      plot::Panel p = sift::cli::time_frequency_panel(
+          sift::cli::time_frequency_map(m, times, r.spectrum.grid.centres(), zscale, a.plot,
+                                        zlabel),
+          fmt::format("{}, {} IMFs, IF by {}", a.emd.method, r.decomposition.size(),
+                      a.spectrum.if_method),
+          a.spectrum.log);
+      sift::cli::write_plot(
+          {.title = a.plot.title.empty() ? "Hilbert spectrum of " + ch.name : a.plot.title,
+           .panels = {std::move(p)}},
+          a.plot);
+    }
   }
   if (!g.quiet) {
     fmt::print(stderr, "hht: {} IMFs, {} time steps of {} samples, {} bins ({} .. {} Hz)\n",
@@ -156,7 +193,8 @@ void setup(CLI::App& app, sift::cli::Globals& g) {
       ->check(CLI::Range(1, 1 << 20));
   cmd->add_option("--rpm-bins", a->rpm_bins, "Engine-order view: rpm bins")
       ->check(CLI::Range(1, 1 << 20));
-  cmd->add_option("-o,--output", a->output, "spectrum.csv | spectrum.npy")->required();
+  cmd->add_option("-o,--output", a->output, "spectrum.csv | spectrum.npy");
+  sift::cli::add_plot_options(cmd, a->plot);
   cmd->callback([cmd, a, &g] { run(cmd, *a, g); });
 }
 

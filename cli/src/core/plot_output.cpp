@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "core/plot_output.hpp"
+
+#include <fmt/core.h>
+
+#include "core/errors.hpp"
+#include "io/writers.hpp"
+#include "plot/colormap.hpp"
+#include "plot/render.hpp"
+
+namespace sift::cli {
+
+void add_plot_options(CLI::App* cmd, PlotArgs& a) {
+  cmd->add_option("--png", a.png, "Also draw the result as a PNG picture");
+  cmd->add_option("--svg", a.svg, "Also draw the result as an SVG picture");
+  cmd->add_option("--width", a.width, "Picture width in pixels")->check(CLI::Range(64, 16384));
+  cmd->add_option("--height", a.height, "Picture height in pixels")->check(CLI::Range(64, 16384));
+  cmd->add_option("--cmap", a.cmap, "Colour map: viridis, magma or grey");
+  cmd->add_option("--db-range", a.db_range,
+                  "Colour range in dB below the maximum (default: automatic)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--title", a.title, "Picture title");
+}
+
+void check_plot_outputs(const PlotArgs& a) {
+  (void)plot::parse_colormap(a.cmap);  // a bad name fails now, not after the computation
+  if (!a.png.empty()) check_writable(a.png);
+  if (!a.svg.empty()) check_writable(a.svg);
+}
+
+void write_plot(const plot::Figure& fig, const PlotArgs& a) {
+  if (!a.png.empty()) plot::render_png(fig, a.png, a.width, a.height);
+  if (!a.svg.empty()) {
+    plot::render_svg(fig, a.svg, static_cast<double>(a.width), static_cast<double>(a.height));
+  }
+}
+
+plot::Heatmap time_frequency_map(const fft::RowMatrix<double>& frames_by_bins,
+                                 std::vector<double> times, std::vector<double> freqs,
+                                 plot::ZScale scale, const PlotArgs& a, std::string label) {
+  plot::Heatmap h;
+  h.x = std::move(times);
+  h.y = std::move(freqs);
+  h.z = frames_by_bins.transpose();
+  h.color.map = plot::parse_colormap(a.cmap);
+  h.color.scale = scale;
+  h.color.db_range = a.db_range;
+  h.color.label = std::move(label);
+  return h;
+}
+
+plot::Panel time_frequency_panel(plot::Heatmap map, std::string title, bool log_frequency) {
+  plot::Panel p;
+  p.title = std::move(title);
+  p.x.label = "time (s)";
+  p.y.label = "frequency (Hz)";
+  if (log_frequency) p.y.scale = plot::AxisScale::log;
+  p.heatmap = std::move(map);
+  return p;
+}
+
+}  // namespace sift::cli
