@@ -106,7 +106,7 @@ FrameAnalyzer::FrameAnalyzer(std::span<const double> x, const StftOptions& opts)
       detrend_(opts.detrend),
       window_(make_window(opts.window, opts.frame_size)),
       buffer_(opts.fft_size(), 0.0),
-      plan_(cached_real_plan(opts.fft_size())) {
+      plan_(cached_real_plan(opts.fft_size(), opts.rigor)) {
   for (double w : window_) {
     sum_ += w;
     sum_sq_ += w * w;
@@ -291,7 +291,7 @@ std::vector<double> istft(const Spectrogram& s, const StftOptions& opts,
   std::vector<double> acc(covered, 0.0), norm(covered, 0.0);
   std::vector<cplx> spectrum(opts.bins());
   std::vector<double> y(nfft);
-  const auto plan = cached_real_plan(nfft);
+  const auto plan = cached_real_plan(nfft, opts.rigor);
   for (std::size_t k = 0; k < frames; ++k) {
     const cplx* row = s.values.data() + k * opts.bins();
     for (std::size_t b = 0; b < spectrum.size(); ++b) spectrum[b] = row[b] * wsum;

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 
 namespace sift::hht::detail {
@@ -51,9 +52,91 @@ inline void advance(const PiecewiseCubic& p, std::size_t& j, double x) noexcept 
   while (j + 1 < segs && t[j + 1] <= x) ++j;
 }
 
+// Per-sample work of the fused pass, shared by both evaluation strategies below (the same
+// expressions in the same order, so both give bitwise the same result).
 template <PassKind kKind>
-PassOut subtract_mean(const PiecewiseCubic& up, const PiecewiseCubic& lo, const double* h,
-                      double* out, std::size_t n, double theta1, double theta2) noexcept {
+inline void pass_sample(PassOut& o, double u, double l, double hv, double* out_i, double theta1,
+                        double theta2) noexcept {
+  const double mean = 0.5 * (u + l);
+  *out_i = hv - mean;
+  if constexpr (kKind == PassKind::sd) {
+    o.mean2 += mean * mean;
+    o.h2 += hv * hv;
+  } else if constexpr (kKind == PassKind::rilling) {
+    const double amp = 0.5 * std::abs(u - l);
+    const double am = std::abs(mean);
+    o.over1 += static_cast<std::size_t>(am > theta1 * amp);
+    o.over2 += static_cast<std::size_t>(am > theta2 * amp);
+  }
+}
+
+// Knots k >= 1 of p with t[k] <= 0 (the segment of sample 0); `k` is left at the first other.
+inline std::size_t first_segment(const PiecewiseCubic& p, std::size_t& k) noexcept {
+  const std::size_t segs = p.segments();
+  const double* t = p.t();
+  k = 1;
+  while (k < segs && t[k] <= 0.0) ++k;
+  return k - 1;
+}
+
+// Adds to cnt[i - b0] the knots k >= 1 of p with ceil(t[k]) == i, for i in [b0, b1): the
+// knots from `k` on with t[k] <= b1 - 1 (all of them are > b0 - 1 >= -1 and, past the first
+// block, > 0; in the first block first_segment left only t > 0). Sample i is then in segment
+// (segment of b0 - 1) + cnt[0] + ... + cnt[i - b0], the same as advance() finds: for integer
+// i, t <= i exactly when ceil(t) <= i.
+inline void scatter_knots(const PiecewiseCubic& p, std::size_t& k, std::size_t b0, std::size_t b1,
+                          std::uint32_t* cnt) noexcept {
+  const std::size_t segs = p.segments();
+  const double* t = p.t();
+  const double lim = static_cast<double>(b1 - 1);
+  for (; k < segs && t[k] <= lim; ++k) {
+    const double tk = t[k];  // in (0, b1 - 1]
+    const auto tr = static_cast<std::size_t>(tk);
+    const std::size_t ceil_k = tr + static_cast<std::size_t>(static_cast<double>(tr) < tk);
+    ++cnt[ceil_k - b0];
+  }
+}
+
+// The fused pass for envelopes with short segments (noise-like IMFs, a few samples per
+// segment), where subtract_mean's piece loop mispredicts at nearly every piece end. The
+// samples go in blocks; each block first histograms the knot crossings, then walks the samples
+// with segment indices from a running sum of the histogram and loads the coefficients per
+// sample: no data-dependent branch.
+template <PassKind kKind>
+PassOut subtract_mean_dense(const PiecewiseCubic& up, const PiecewiseCubic& lo, const double* h,
+                            double* out, std::size_t n, double theta1, double theta2) noexcept {
+  constexpr std::size_t kBlock = 1024;
+  std::uint32_t cu[kBlock], cl[kBlock];
+  PassOut o;
+  std::size_t ku = 0, kl = 0;
+  std::size_t ju = first_segment(up, ku), jl = first_segment(lo, kl);
+  const double *ut = up.t(), *ua = up.a(), *ub = up.b(), *uc = up.c(), *ud = up.d();
+  const double *lt = lo.t(), *la = lo.a(), *lb = lo.b(), *lc = lo.c(), *ld = lo.d();
+  for (std::size_t b0 = 0; b0 < n; b0 += kBlock) {
+    const std::size_t b1 = std::min(n, b0 + kBlock);
+    const std::size_t len = b1 - b0;
+    std::fill(cu, cu + len, 0U);
+    std::fill(cl, cl + len, 0U);
+    scatter_knots(up, ku, b0, b1, cu);
+    scatter_knots(lo, kl, b0, b1, cl);
+    for (std::size_t r = 0; r < len; ++r) {
+      ju += cu[r];
+      jl += cl[r];
+      const std::size_t i = b0 + r;
+      const double x = static_cast<double>(i);
+      const double su = x - ut[ju];
+      const double sl = x - lt[jl];
+      const double u = ua[ju] + su * (ub[ju] + su * (uc[ju] + su * ud[ju]));
+      const double l = la[jl] + sl * (lb[jl] + sl * (lc[jl] + sl * ld[jl]));
+      pass_sample<kKind>(o, u, l, h[i], out + i, theta1, theta2);
+    }
+  }
+  return o;
+}
+
+template <PassKind kKind>
+PassOut subtract_mean_sparse(const PiecewiseCubic& up, const PiecewiseCubic& lo, const double* h,
+                             double* out, std::size_t n, double theta1, double theta2) noexcept {
   PassOut o;
   std::size_t ju = 0, jl = 0;
   advance(up, ju, 0.0);
@@ -71,23 +154,24 @@ PassOut subtract_mean(const PiecewiseCubic& up, const PiecewiseCubic& lo, const 
       const double sl = x - lt;
       const double u = ua + su * (ub + su * (uc + su * ud));
       const double l = la + sl * (lb + sl * (lc + sl * ld));
-      const double mean = 0.5 * (u + l);
-      const double hv = h[i];
-      out[i] = hv - mean;
-      if constexpr (kKind == PassKind::sd) {
-        o.mean2 += mean * mean;
-        o.h2 += hv * hv;
-      } else if constexpr (kKind == PassKind::rilling) {
-        const double amp = 0.5 * std::abs(u - l);
-        const double am = std::abs(mean);
-        o.over1 += static_cast<std::size_t>(am > theta1 * amp);
-        o.over2 += static_cast<std::size_t>(am > theta2 * amp);
-      }
+      pass_sample<kKind>(o, u, l, h[i], out + i, theta1, theta2);
     }
     advance(up, ju, x);
     advance(lo, jl, x);
   }
   return o;
+}
+
+// Both strategies give the same bits; the dense one wins once the segments average under
+// about kDenseSamples samples.
+template <PassKind kKind>
+PassOut subtract_mean(const PiecewiseCubic& up, const PiecewiseCubic& lo, const double* h,
+                      double* out, std::size_t n, double theta1, double theta2) noexcept {
+  constexpr std::size_t kDenseSamples = 8;
+  if (kDenseSamples * (up.segments() + lo.segments()) >= 2 * n) {
+    return subtract_mean_dense<kKind>(up, lo, h, out, n, theta1, theta2);
+  }
+  return subtract_mean_sparse<kKind>(up, lo, h, out, n, theta1, theta2);
 }
 
 void build_envelopes(const double* h, Workspace& ws, const ExtremaCounts& c,
@@ -97,8 +181,9 @@ void build_envelopes(const double* h, Workspace& ws, const ExtremaCounts& c,
     refine_parabolic(h, ws.n, ws.lower.interior_t(), ws.lower.interior_v(), c.minima);
   }
   add_boundary(h, ws.n, opts.boundary, opts.mirror_extrema, ws.upper, c.maxima, ws.lower, c.minima);
-  ws.upper_env.build(opts.spline, ws.upper.knots_t(), ws.upper.knots_v(), ws.upper.count);
-  ws.lower_env.build(opts.spline, ws.lower.knots_t(), ws.lower.knots_v(), ws.lower.count);
+  PiecewiseCubic::build_pair(opts.spline, ws.upper_env, ws.upper.knots_t(), ws.upper.knots_v(),
+                             ws.upper.count, ws.lower_env, ws.lower.knots_t(), ws.lower.knots_v(),
+                             ws.lower.count);
 }
 
 ExtremaCounts scan(const double* h, Workspace& ws) noexcept {

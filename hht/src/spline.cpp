@@ -71,21 +71,36 @@ void PiecewiseCubic::build_parabola() {
   d_[0] = d_[1] = 0.0;
 }
 
-void PiecewiseCubic::build_cubic(bool not_a_knot) {
-  // Unknowns M_1..M_{m-2}; c_ holds the modified diagonal, d_ the modified right-hand side,
-  // then M. Row j: sub h_{j-1}, diag 2 (h_{j-1} + h_j), sup h_j.
-  const std::size_t m = m_;
-  const double* t = t_;
-  const double* v = v_;
-  double* diag = c_.data();
-  double* rhs = d_.data();
-  double h_prev = t[1] - t[0];
-  double delta_prev = (v[1] - v[0]) / h_prev;
-  double sup_prev = 0.0;
-  // Forward elimination, fused with the assembly of each row.
-  for (std::size_t j = 1; j + 1 < m; ++j) {
+namespace {
+
+// The cubic spline solve in stages, so that two independent solves (the upper and the lower
+// envelope) can run interleaved: each stage of the Thomas algorithm is a chain of dependent
+// divisions, and two chains side by side hide each other's latency. The arithmetic of each
+// solve is exactly that of a solve alone.
+struct CubicSolve {
+  const double* t;
+  const double* v;
+  std::size_t m;
+  bool not_a_knot;
+  double* diag;   // c_: the modified diagonal
+  double* rhs;    // d_: the modified right-hand side, then M
+  double* delta;  // b_: the secant slope of each segment, reused by the coefficients
+  double h_prev = 0.0, delta_prev = 0.0, sup_prev = 0.0, m_next = 0.0;
+
+  CubicSolve(const double* tt, const double* vv, std::size_t mm, bool nak, double* b, double* c,
+             double* d) noexcept
+      : t(tt), v(vv), m(mm), not_a_knot(nak), diag(c), rhs(d), delta(b) {
+    h_prev = t[1] - t[0];
+    delta_prev = (v[1] - v[0]) / h_prev;
+    delta[0] = delta_prev;
+  }
+
+  // Row j (1 <= j <= m - 2) of the forward elimination, fused with its assembly.
+  // Row j: sub h_{j-1}, diag 2 (h_{j-1} + h_j), sup h_j.
+  void forward(std::size_t j) noexcept {
     const double h = t[j + 1] - t[j];
-    const double delta = (v[j + 1] - v[j]) / h;
+    const double dl = (v[j + 1] - v[j]) / h;
+    delta[j] = dl;
     double sub = h_prev;
     double dg = 2.0 * (h_prev + h);
     double sup = h;
@@ -99,7 +114,7 @@ void PiecewiseCubic::build_cubic(bool not_a_knot) {
         dg = (h_prev + h) * (h + 2.0 * h_prev) / h_prev;
       }
     }
-    double r = 6.0 * (delta - delta_prev);
+    double r = 6.0 * (dl - delta_prev);
     if (j > 1) {
       const double w = sub / diag[j - 1];
       dg -= w * sup_prev;
@@ -109,13 +124,18 @@ void PiecewiseCubic::build_cubic(bool not_a_knot) {
     rhs[j] = r;
     sup_prev = sup;
     h_prev = h;
-    delta_prev = delta;
+    delta_prev = dl;
   }
-  // Back substitution; M_j overwrites rhs[j]. The sup of row j is recomputed from h_j.
-  const std::size_t last = m - 2;
-  double m_next = rhs[last] / diag[last];
-  rhs[last] = m_next;
-  for (std::size_t j = last; j-- > 1;) {
+
+  void start_back() noexcept {
+    const std::size_t last = m - 2;
+    m_next = rhs[last] / diag[last];
+    rhs[last] = m_next;
+  }
+
+  // Back substitution of row j (m - 3 >= j >= 1); M_j overwrites rhs[j]. The sup of row j is
+  // recomputed from h_j.
+  void back(std::size_t j) noexcept {
     double sup = t[j + 1] - t[j];
     if (not_a_knot && j == 1) {
       const double h0 = t[1] - t[0];
@@ -124,26 +144,96 @@ void PiecewiseCubic::build_cubic(bool not_a_knot) {
     m_next = (rhs[j] - sup * m_next) / diag[j];
     rhs[j] = m_next;
   }
-  if (not_a_knot) {
-    const double h0 = t[1] - t[0], h1 = t[2] - t[1];
-    rhs[0] = ((h0 + h1) * rhs[1] - h0 * rhs[2]) / h1;
-    const double hl = t[m - 1] - t[m - 2], hp = t[m - 2] - t[m - 3];
-    rhs[m - 1] = ((hp + hl) * rhs[m - 2] - hl * rhs[m - 3]) / hp;
-  } else {
-    rhs[0] = 0.0;
-    rhs[m - 1] = 0.0;
+
+  void finish() noexcept {
+    if (not_a_knot) {
+      const double h0 = t[1] - t[0], h1 = t[2] - t[1];
+      rhs[0] = ((h0 + h1) * rhs[1] - h0 * rhs[2]) / h1;
+      const double hl = t[m - 1] - t[m - 2], hp = t[m - 2] - t[m - 3];
+      rhs[m - 1] = ((hp + hl) * rhs[m - 2] - hl * rhs[m - 3]) / hp;
+    } else {
+      rhs[0] = 0.0;
+      rhs[m - 1] = 0.0;
+    }
+    // Coefficients per segment: b = delta - h (2 M_j + M_{j+1}) / 6, c = M_j / 2,
+    // d = (M_{j+1} - M_j) / (6 h). M lives in d_ (rhs), read ahead of being overwritten;
+    // delta in b_ from the forward pass.
+    double* b = delta;
+    double* c = diag;
+    double* d = rhs;
+    double mj = rhs[0];
+    for (std::size_t j = 0; j + 1 < m; ++j) {
+      const double h = t[j + 1] - t[j];
+      const double m1 = rhs[j + 1];
+      b[j] = delta[j] - h * (2.0 * mj + m1) / 6.0;
+      c[j] = 0.5 * mj;
+      d[j] = (m1 - mj) / (6.0 * h);
+      mj = m1;
+    }
   }
-  // Coefficients per segment: b = delta - h (2 M_j + M_{j+1}) / 6, c = M_j / 2,
-  // d = (M_{j+1} - M_j) / (6 h). M lives in d_ (rhs), read ahead of being overwritten.
-  double mj = rhs[0];
-  for (std::size_t j = 0; j + 1 < m; ++j) {
-    const double h = t[j + 1] - t[j];
-    const double m1 = rhs[j + 1];
-    b_[j] = (v[j + 1] - v[j]) / h - h * (2.0 * mj + m1) / 6.0;
-    c_[j] = 0.5 * mj;
-    d_[j] = (m1 - mj) / (6.0 * h);
-    mj = m1;
+
+  void forward_all(std::size_t from) noexcept {
+    for (std::size_t j = from; j + 1 < m; ++j) forward(j);
   }
+  // Rows m - 3 - from down to 1.
+  void back_all(std::size_t from) noexcept {
+    for (std::size_t j = m - 2 - from; j-- > 1;) back(j);
+  }
+};
+
+// Whether build() takes the cubic solve (build_cubic) for m knots.
+inline bool solves_cubic(Spline kind, std::size_t m) noexcept {
+  return (kind == Spline::not_a_knot && m >= 4) || (kind == Spline::natural && m >= 3);
+}
+
+}  // namespace
+
+void PiecewiseCubic::build_cubic(bool not_a_knot) {
+  CubicSolve s(t_, v_, m_, not_a_knot, b_.data(), c_.data(), d_.data());
+  s.forward_all(1);
+  s.start_back();
+  s.back_all(0);
+  s.finish();
+}
+
+void PiecewiseCubic::build_pair(Spline kind, PiecewiseCubic& p, const double* pt, const double* pv,
+                                std::size_t pm, PiecewiseCubic& q, const double* qt,
+                                const double* qv, std::size_t qm) {
+  if (!solves_cubic(kind, pm) || !solves_cubic(kind, qm)) {
+    p.build(kind, pt, pv, pm);
+    q.build(kind, qt, qv, qm);
+    return;
+  }
+  const bool nak = kind == Spline::not_a_knot;
+  for (PiecewiseCubic* e : {&p, &q}) {
+    const bool first = e == &p;
+    e->t_ = first ? pt : qt;
+    e->v_ = first ? pv : qv;
+    e->m_ = first ? pm : qm;
+    e->reserve(e->m_);
+  }
+  CubicSolve a(pt, pv, pm, nak, p.b_.data(), p.c_.data(), p.d_.data());
+  CubicSolve b(qt, qv, qm, nak, q.b_.data(), q.c_.data(), q.d_.data());
+  const std::size_t both = std::min(pm, qm);  // rows 1 .. both - 2 in both
+  std::size_t j = 1;
+  for (; j + 1 < both; ++j) {
+    a.forward(j);
+    b.forward(j);
+  }
+  a.forward_all(j);
+  b.forward_all(j);
+  a.start_back();
+  b.start_back();
+  // Back substitution: a's row pm - 3 - r next to b's row qm - 3 - r.
+  const std::size_t steps = both - 3;  // rows each has: m - 3
+  for (std::size_t r = 0; r < steps; ++r) {
+    a.back(pm - 3 - r);
+    b.back(qm - 3 - r);
+  }
+  a.back_all(steps);
+  b.back_all(steps);
+  a.finish();
+  b.finish();
 }
 
 void PiecewiseCubic::build_hermite_from_slopes() {

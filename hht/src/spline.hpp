@@ -20,6 +20,11 @@ class PiecewiseCubic {
   /// Builds the interpolant through (t[i], v[i]), i < m, m >= 1, t strictly increasing. The
   /// knot arrays are referenced, not copied: they must outlive the evaluations.
   void build(Spline kind, const double* t, const double* v, std::size_t m);
+  /// p.build(kind, pt, pv, pm) and q.build(kind, qt, qv, qm), with the two cubic solves
+  /// interleaved (bitwise the same result, faster).
+  static void build_pair(Spline kind, PiecewiseCubic& p, const double* pt, const double* pv,
+                         std::size_t pm, PiecewiseCubic& q, const double* qt, const double* qv,
+                         std::size_t qm);
 
   [[nodiscard]] std::size_t knots() const noexcept { return m_; }
   /// Number of segments, max(m - 1, 1).

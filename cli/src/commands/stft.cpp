@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,8 @@
 #include "core/command.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
+#include "core/plot_output.hpp"
+#include "io/atomic_file.hpp"
 #include "io/writers.hpp"
 
 namespace {
@@ -42,6 +45,8 @@ struct Args {
   bool complex = false;
   double fmin = 0.0;
   std::optional<double> fmax;
+  std::string wisdom;
+  sift::cli::PlotArgs plot;
 };
 
 fft::StftOptions make_options(const Args& a, double fs) {
@@ -95,19 +100,46 @@ bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+/// --wisdom FILE: plan with FFTW_MEASURE, starting from the wisdom in FILE when it exists.
+void import_wisdom_file(const std::string& path) {
+  if (path.empty() || !std::filesystem::exists(path)) return;
+  if (!fft::import_wisdom(sift::cli::read_text_file(path))) {
+    throw InputError(fmt::format("{}: not FFTW wisdom (delete it to start afresh)", path));
+  }
+}
+
+void export_wisdom_file(const std::string& path) {
+  if (path.empty()) return;
+  sift::cli::AtomicFile f(path);
+  f.stream() << fft::export_wisdom();
+  f.commit();
+}
+
 void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
+  if (a.output.empty() && !a.plot.wanted()) {
+    throw InputError("sift stft: nothing to write; give -o OUT.csv|OUT.npy and/or --png/--svg");
+  }
   const bool npy = ends_with(a.output, ".npy");
-  if (!npy && !ends_with(a.output, ".csv"))
-    throw InputError(fmt::format("{}: write the STFT as .csv or .npy", a.output));
-  sift::cli::check_writable(a.output);
+  if (!a.output.empty()) {
+    if (!npy && !ends_with(a.output, ".csv"))
+      throw InputError(fmt::format("{}: write the STFT as .csv or .npy", a.output));
+    sift::cli::check_writable(a.output);
+  }
+  sift::cli::check_plot_outputs(a.plot);
+  if (!a.wisdom.empty()) sift::cli::check_writable(a.wisdom);
   const auto ch = sift::cli::load_input(a.in);
-  const fft::StftOptions opts = make_options(a, ch.sample_rate);
+  fft::StftOptions opts = make_options(a, ch.sample_rate);
+  if (!a.wisdom.empty()) {
+    opts.rigor = fft::Rigor::measure;
+    import_wisdom_file(a.wisdom);
+  }
   const fft::SpectrumScaling scaling =
       fft::parse_spectrum_scaling(a.scaling.value_or(a.preset == "scipy" ? "magnitude" : "peak"));
   if (a.complex && (a.db || a.scaling))
     throw InputError("--complex writes the complex STFT (scipy scaling): drop --db/--scaling");
 
   const fft::Spectrogram z = fft::stft(ch.samples, opts);
+  export_wisdom_file(a.wisdom);
   if (z.frames() == 0)
     throw InputError(fmt::format("{}: {} samples give no frame of {} (use --pad-end)", ch.path,
                                  ch.samples.size(), opts.frame_size));
@@ -117,6 +149,7 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
 
   // frames x (bins * per_bin), row-major: the rows are the CSV rows.
   std::vector<double> cells(frames * bins * per_bin);
+  fft::RowMatrix<double> linear;  // the band's magnitudes before dB, for the picture
   if (a.complex) {
     for (std::size_t k = 0; k < frames; ++k)
       for (std::size_t b = 0; b < bins; ++b) {
@@ -127,6 +160,7 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   } else {
     const fft::MagnitudeSpectrogram m = fft::magnitude(z, opts, scaling);
     const bool amplitude = fft::is_amplitude(scaling);
+    linear = m.values.middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(bins));
     for (std::size_t k = 0; k < frames; ++k)
       for (std::size_t b = 0; b < bins; ++b) {
         const double v =
@@ -144,6 +178,21 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   }
   const std::string unit =
       a.complex ? "complex (Z = DFT(w x) / sum(w))" : fft::to_string(scaling) + (a.db ? " dB" : "");
+  if (a.plot.wanted()) {
+    if (a.complex) throw InputError("--complex has no picture: drop --png/--svg or --complex");
+    namespace plot = sift::cli::plot;
+    const bool amplitude = fft::is_amplitude(scaling);
+    plot::Panel p = sift::cli::time_frequency_panel(
+        sift::cli::time_frequency_map(
+            linear, times, freqs, amplitude ? plot::ZScale::amplitude_db : plot::ZScale::power_db,
+            a.plot, fft::to_string(scaling) + " (dB)"),
+        fmt::format("{} {} / hop {}", fft::to_string(opts.window.kind), opts.frame_size,
+                    opts.hop()));
+    sift::cli::write_plot({.title = a.plot.title.empty() ? "STFT of " + ch.name : a.plot.title,
+                           .panels = {std::move(p)}},
+                          a.plot);
+  }
+  if (a.output.empty()) return;
   if (npy) {
     Eigen::MatrixXd mat(static_cast<Eigen::Index>(frames),
                         static_cast<Eigen::Index>(bins * per_bin));
@@ -184,8 +233,11 @@ void setup(CLI::App& app, sift::cli::Globals& g) {
       "stft", "Short-time Fourier transform: |Z| per frame and bin (docs/conventions-fft.md)");
   auto a = std::make_shared<Args>();
   sift::cli::add_input_options(cmd, a->in);
-  cmd->add_option("-o,--output", a->output, "OUT.csv (time_s,<f0>,<f1>,...) or OUT.npy (+ .json)")
-      ->required();
+  cmd->add_option("-o,--output", a->output, "OUT.csv (time_s,<f0>,<f1>,...) or OUT.npy (+ .json)");
+  sift::cli::add_plot_options(cmd, a->plot);
+  cmd->add_option("--wisdom", a->wisdom,
+                  "Plan with FFTW_MEASURE, reading and updating FFTW wisdom in FILE (faster "
+                  "repeated runs; results agree to rounding)");
   cmd->add_option("--preset", a->preset,
                   "default | scipy (scipy.signal.stft's defaults; magnitudes then equal "
                   "abs(scipy.signal.stft(x, fs, nperseg=FRAME)[2]).T)")

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sift/fft/plan.hpp"
 #include "sift/fft/window.hpp"
 
 namespace sift::fft {
@@ -61,6 +62,10 @@ struct StftOptions {
   bool pad_end = false;  ///< zero-fill the tail so the last partial frame is kept (scipy padded)
   Detrend detrend = Detrend::none;
   double sample_rate = 1.0;  ///< Hz, (0, inf); only scales the axes and the PSD
+  /// Planner rigour of the frame FFT: `measure` times candidate algorithms once per size (use
+  /// with import_wisdom/export_wisdom to keep the result between runs). Results agree to
+  /// rounding either way; only speed differs.
+  Rigor rigor = Rigor::estimate;
 
   /// Throws std::invalid_argument("fft::StftOptions: <field> = <value> not in <range>").
   void validate() const;
