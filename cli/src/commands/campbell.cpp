@@ -12,6 +12,7 @@
 #include "core/command.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
+#include "core/plot_output.hpp"
 #include "io/powertrain_config.hpp"
 #include "io/writers.hpp"
 #include "sift/sim/dct.hpp"
@@ -104,10 +105,48 @@ struct Args {
   std::size_t points = 301;
   bool json = false;
   std::string path;
+  sift::cli::PlotArgs plot;
 };
+
+/// Fig. 15: the engine-order lines, every gear's natural frequencies over rpm, and the
+/// crossings marked and numbered.
+sift::cli::plot::Figure campbell_figure(const Campbell& c, const std::string& title) {
+  namespace plot = sift::cli::plot;
+  plot::Panel p;
+  p.x.label = "engine speed (rpm)";
+  p.y.label = "frequency (Hz)";
+  for (const double o : c.orders) {
+    std::vector<double> f;
+    for (const double r : c.rpm) f.push_back(o * r / 60.0);
+    p.lines.push_back({.x = c.rpm, .y = f, .width = 2.0, .label = fmt::format("order {:g}", o)});
+  }
+  for (std::size_t gi = 0; gi < c.gears.size(); ++gi) {
+    const Eigen::MatrixXd& f = c.natural[gi];
+    for (Eigen::Index j = 0; j < f.cols(); ++j) {
+      p.lines.push_back(
+          {.x = c.rpm,
+           .y = std::vector<double>(f.col(j).data(), f.col(j).data() + f.rows()),
+           .width = 1.0,
+           .dashed = true,
+           .label = j == 0 && c.gears.size() > 1
+                        ? fmt::format("gear {} modes", c.gears[gi])
+                        : (c.gears.size() == 1 && j == 0 ? "natural frequencies" : "")});
+    }
+  }
+  plot::Markers m;
+  m.label = "resonance points";
+  for (const auto& x : c.crossings) {
+    m.x.push_back(x.rpm);
+    m.y.push_back(x.frequency);
+    m.texts.push_back(fmt::format("{}", x.point));
+  }
+  if (!m.x.empty()) p.markers.push_back(std::move(m));
+  return {.title = title, .panels = {std::move(p)}};
+}
 
 void run(const Args& a, const CLI::App* cmd, const sift::cli::Globals& g) {
   if (!a.path.empty()) sift::cli::check_writable(a.path);
+  sift::cli::check_plot_outputs(a.plot);
   const sift::cli::RpmRange range = sift::cli::parse_rpm(a.rpm, "--rpm");
   const double lo = range.from, hi = range.to;
   if (!range.ramp || !(hi > lo)) {
@@ -144,6 +183,13 @@ void run(const Args& a, const CLI::App* cmd, const sift::cli::Globals& g) {
   }
   const sift::cli::Provenance prov = sift::cli::provenance(cmd, g);
   if (!a.path.empty()) sift::cli::write_table(a.path, t, prov);
+  if (a.plot.wanted()) {
+    sift::cli::write_plot(
+        campbell_figure(c, a.plot.title.empty() ? fmt::format("Campbell diagram ({} variant)",
+                                                              sift::cli::variant_name(variant))
+                                                : a.plot.title),
+        a.plot);
+  }
 
   if (a.json) {
     json cross = json::array();
@@ -201,6 +247,7 @@ void setup(CLI::App& app, sift::cli::Globals& g) {
   cmd->add_option("--rpm", a->rpm, "Engine speed range LO:HI in rpm");
   cmd->add_option("--points", a->points, "rpm grid points");
   cmd->add_flag("--json", a->json, "Print the crossings and frequency ranges as JSON");
+  sift::cli::add_plot_options(cmd, a->plot);
   cmd->add_option("-o,--output", a->path,
                   "Write the lines: .csv/.npy/.json with columns rpm, order_<n>_hz, "
                   "gear<g>_mode<m>_hz");

@@ -12,6 +12,7 @@
 #include "core/emd_options.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
+#include "core/plot_output.hpp"
 #include "io/writers.hpp"
 #include "sift/hht/decomposition.hpp"
 
@@ -24,6 +25,7 @@ struct Args {
   sift::cli::EmdArgs emd;
   std::string output;
   std::string summary;
+  sift::cli::PlotArgs plot;
 };
 
 nlohmann::json summary_json(const hht::Decomposition& d, const Args& a, std::size_t n, double fs,
@@ -59,7 +61,12 @@ nlohmann::json summary_json(const hht::Decomposition& d, const Args& a, std::siz
 
 void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   (void)sift::cli::emd_options(a.emd);  // malformed options fail before the input is read
-  sift::cli::check_writable(a.output);
+  if (a.output.empty() && !a.plot.wanted()) {
+    throw sift::cli::InputError(
+        "sift emd: nothing to write; give -o imfs.csv|.npy|.wav and/or --png/--svg");
+  }
+  if (!a.output.empty()) sift::cli::check_writable(a.output);
+  sift::cli::check_plot_outputs(a.plot);
   if (!a.summary.empty()) sift::cli::check_writable(a.summary);
   const sift::cli::Channel ch = sift::cli::load_input(a.in);
   const std::size_t n = ch.samples.size();
@@ -82,7 +89,14 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   t.names.push_back("residue");
   t.columns.emplace_back(d.residual.data(), d.residual.data() + d.residual.size());
   const sift::cli::Provenance prov = sift::cli::provenance(cmd, g);
-  sift::cli::write_table(a.output, t, prov, ch.sample_rate);
+  if (!a.output.empty()) sift::cli::write_table(a.output, t, prov, ch.sample_rate);
+  if (a.plot.wanted()) {
+    sift::cli::write_plot(
+        sift::cli::trace_stack(t, a.plot.title.empty()
+                                      ? fmt::format("{} of {}", a.emd.method, ch.name)
+                                      : a.plot.title),
+        a.plot);
+  }
   if (!a.summary.empty()) {
     sift::cli::write_json(a.summary, summary_json(d, a, n, ch.sample_rate, seconds, prov));
   }
@@ -99,7 +113,9 @@ void setup(CLI::App& app, sift::cli::Globals& g) {
   auto a = std::make_shared<Args>();
   sift::cli::add_input_options(cmd, a->in);
   sift::cli::add_emd_options(cmd, a->emd);
-  cmd->add_option("-o,--output", a->output, "imfs.csv | imfs.npy | imfs.wav")->required();
+  cmd->add_option("-o,--output", a->output, "imfs.csv | imfs.npy | imfs.wav");
+  a->plot.height = 900;
+  sift::cli::add_plot_options(cmd, a->plot);
   cmd->add_option("--summary", a->summary, "Diagnostics as JSON");
   cmd->callback([cmd, a, &g] { run(cmd, *a, g); });
 }

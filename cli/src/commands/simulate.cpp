@@ -16,6 +16,7 @@
 #include "core/command.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
+#include "core/plot_output.hpp"
 #include "core/progress.hpp"
 #include "io/paths.hpp"
 #include "io/powertrain_config.hpp"
@@ -47,6 +48,7 @@ struct Args {
   std::optional<double> rtol, atol;
   std::string channels;
   std::string path;
+  sift::cli::PlotArgs plot;
 };
 
 std::vector<int> parse_gear_list(const std::string& text, const dct::Parameters& p) {
@@ -117,6 +119,7 @@ void run(const Args& a, const CLI::App* cmd, const sift::cli::Globals& g) {
   }
   const std::string manifest_path = a.path + ".manifest.json";
   sift::cli::check_writable(manifest_path);
+  sift::cli::check_plot_outputs(a.plot);
   dct::Parameters p = sift::cli::read_powertrain_config(a.powertrain.config);
   if (a.excitation == "physical") p.engine.phase = sim::ExcitationPhase::physical;
   if (a.excitation == "paper-literal") p.engine.phase = sim::ExcitationPhase::paper_literal;
@@ -271,6 +274,12 @@ void run(const Args& a, const CLI::App* cmd, const sift::cli::Globals& g) {
       {"provenance", sift::cli::to_json(prov)}};
   sift::cli::write_table(a.path, table, prov, a.fs);
   sift::cli::write_json(manifest_path, manifest);
+  if (a.plot.wanted()) {
+    sift::cli::write_plot(
+        sift::cli::trace_stack(
+            table, a.plot.title.empty() ? "sift simulate " + a.scenario : a.plot.title, 8),
+        a.plot);
+  }
   if (!g.quiet) {
     fmt::print(stderr, "sift: {} rows x {} channels -> {} (+ {}); {} clutch events\n", r.rows(),
                file_channels.size(), a.path, manifest_path, r.events.size());
@@ -281,6 +290,8 @@ void add_scenario(CLI::App* parent, const char* name, const char* help,
                   const std::shared_ptr<Args>& a, sift::cli::Globals& g) {
   auto* cmd = parent->add_subcommand(name, help);
   sift::cli::add_powertrain_options(cmd, a->powertrain);
+  a->plot.height = 800;
+  sift::cli::add_plot_options(cmd, a->plot);
   const std::string scenario = name;
   if (scenario == "steady" || scenario == "sweep") {
     cmd->add_option("--gear", a->gear, "Gear 1..6")->check(CLI::Range(1, 99));

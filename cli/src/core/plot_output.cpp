@@ -59,4 +59,19 @@ plot::Panel time_frequency_panel(plot::Heatmap map, std::string title, bool log_
   return p;
 }
 
+plot::Figure trace_stack(const Table& t, std::string title, std::size_t max_panels) {
+  if (t.columns.size() < 2) throw InputError("nothing to draw: the result has no value column");
+  std::vector<plot::Panel> panels;
+  const std::size_t n = std::min(t.columns.size() - 1, max_panels);
+  for (std::size_t c = 1; c <= n; ++c) {
+    plot::Panel p;
+    p.x.label = t.names.front() == "time_s" ? "time (s)" : t.names.front();
+    p.y.label = t.names[c];
+    p.lines.push_back({.x = t.columns.front(), .y = t.columns[c]});
+    p.legend = false;
+    panels.push_back(std::move(p));
+  }
+  return plot::stacked(std::move(panels), std::move(title));
+}
+
 }  // namespace sift::cli

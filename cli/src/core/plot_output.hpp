@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/table.hpp"
 #include "plot/figure.hpp"
 #include "sift/fft/stft.hpp"
 
@@ -41,5 +42,10 @@ void write_plot(const plot::Figure& fig, const PlotArgs& a);
 /// One heat-map panel with time and frequency axes.
 [[nodiscard]] plot::Panel time_frequency_panel(plot::Heatmap map, std::string title,
                                                bool log_frequency = false);
+
+/// A stack of line panels sharing x: column 0 of the table is x (time), every other column
+/// gets a panel of its own, labelled with its name (IMFs and residue, simulated channels).
+[[nodiscard]] plot::Figure trace_stack(const Table& t, std::string title,
+                                       std::size_t max_panels = 12);
 
 }  // namespace sift::cli
