@@ -9,8 +9,8 @@
 #include <cairo-ft.h>
 #include <cairo-svg.h>
 #include <cairo.h>
-#include <fontconfig/fontconfig.h>
 #include <fmt/core.h>
+#include <fontconfig/fontconfig.h>
 
 #include <algorithm>
 #include <array>
