@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "core/emd_options.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
+#include "core/plot_output.hpp"
 #include "io/writers.hpp"
 #include "sift/fft/peaks.hpp"
 #include "sift/fft/stft.hpp"
@@ -37,11 +39,21 @@ struct Args {
   std::size_t frame = 1024;
   std::size_t hop = 256;
   std::string output;
+  sift::cli::PlotArgs plot;
 };
 
+namespace plot = sift::cli::plot;
+
 sift::cli::Table hht_track(const sift::cli::Channel& ch, const Args& a, double lo, double hi,
-                           const sift::cli::Globals& g) {
+                           const sift::cli::Globals& g, std::optional<plot::Heatmap>& map) {
   const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g);
+  if (a.plot.wanted()) {
+    const bool energy = r.spectrum.value == hht::SpectrumValue::energy;
+    map = sift::cli::time_frequency_map(
+        r.spectrum.dense(), r.spectrum.times, r.spectrum.grid.centres(),
+        energy ? plot::ZScale::power_db : plot::ZScale::amplitude_db, a.plot,
+        energy ? "energy (dB)" : "amplitude (dB)");
+  }
   hht::DominantTrackOptions o;
   o.fmin = lo;
   o.fmax = hi;
@@ -60,13 +72,18 @@ sift::cli::Table hht_track(const sift::cli::Channel& ch, const Args& a, double l
   return out;
 }
 
-sift::cli::Table stft_track(const sift::cli::Channel& ch, const Args& a, double lo, double hi) {
+sift::cli::Table stft_track(const sift::cli::Channel& ch, const Args& a, double lo, double hi,
+                            std::optional<plot::Heatmap>& map) {
   if (a.imf_column) throw InputError("--imf-column needs --method hht");
   fft::StftOptions so;
   so.frame_size = a.frame;
   so.hop_size = a.hop;
   so.sample_rate = ch.sample_rate;
   const auto s = fft::spectrogram(ch.samples, so, fft::SpectrumScaling::power);
+  if (a.plot.wanted()) {
+    map = sift::cli::time_frequency_map(s.values, s.times, s.freqs, plot::ZScale::power_db, a.plot,
+                                        "power (dB)");
+  }
   fft::Track t;
   if (a.jump_penalty > 0.0) {
     fft::RidgeOptions ro;
@@ -87,7 +104,11 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   if (a.method != "hht" && a.method != "stft") {
     throw InputError("--method '" + a.method + "': use hht or stft");
   }
-  sift::cli::check_writable(a.output);
+  if (a.output.empty() && !a.plot.wanted()) {
+    throw InputError("sift dominant: nothing to write; give -o track.csv and/or --png/--svg");
+  }
+  if (!a.output.empty()) sift::cli::check_writable(a.output);
+  sift::cli::check_plot_outputs(a.plot);
   double lo = 0.0, hi = std::numeric_limits<double>::infinity();
   if (!a.band.empty()) {
     const auto b = sift::cli::parse_band(a.band, "--band");
@@ -95,9 +116,34 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
     if (b.hi > 0.0) hi = b.hi;
   }
   const sift::cli::Channel ch = sift::cli::load_input(a.in);
-  sift::cli::Table t = a.method == "hht" ? hht_track(ch, a, lo, hi, g) : stft_track(ch, a, lo, hi);
-  for (double& v : t.columns[0]) v += ch.start_time.value_or(0.0);
-  sift::cli::write_table(a.output, t, sift::cli::provenance(cmd, g));
+  std::optional<plot::Heatmap> map;
+  sift::cli::Table t =
+      a.method == "hht" ? hht_track(ch, a, lo, hi, g, map) : stft_track(ch, a, lo, hi, map);
+  if (!a.output.empty()) {
+    sift::cli::Table shifted = t;
+    for (double& v : shifted.columns[0]) v += ch.start_time.value_or(0.0);
+    sift::cli::write_table(a.output, shifted, sift::cli::provenance(cmd, g));
+  }
+  if (map) {
+    // The track over its own map, as points (steps with nothing in the band are left out).
+    plot::Markers track;
+    track.size = 3.0;
+    track.label = "dominant frequency";
+    for (std::size_t j = 0; j < t.rows(); ++j) {
+      if (std::isfinite(t.columns[1][j])) {
+        track.x.push_back(t.columns[0][j]);
+        track.y.push_back(t.columns[1][j]);
+      }
+    }
+    plot::Panel p = sift::cli::time_frequency_panel(
+        std::move(*map), a.method == "hht" ? "Hilbert spectrum" : "STFT power");
+    p.markers.push_back(std::move(track));
+    sift::cli::write_plot(
+        {.title = a.plot.title.empty() ? "Dominant frequency of " + ch.name + " by " + a.method
+                                       : a.plot.title,
+         .panels = {std::move(p)}},
+        a.plot);
+  }
 }
 
 void setup(CLI::App& app, sift::cli::Globals& g) {
@@ -117,7 +163,8 @@ void setup(CLI::App& app, sift::cli::Globals& g) {
   cmd->add_option("--frame", a->frame, "stft: frame length, samples")
       ->check(CLI::Range(2, 1 << 24));
   cmd->add_option("--hop", a->hop, "stft: hop, samples")->check(CLI::Range(1, 1 << 24));
-  cmd->add_option("-o,--output", a->output, "track.csv | track.npy")->required();
+  cmd->add_option("-o,--output", a->output, "track.csv | track.npy");
+  sift::cli::add_plot_options(cmd, a->plot);
   cmd->callback([cmd, a, &g] { run(cmd, *a, g); });
 }
 

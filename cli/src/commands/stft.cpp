@@ -47,7 +47,24 @@ struct Args {
   std::optional<double> fmax;
   std::string wisdom;
   sift::cli::PlotArgs plot;
+  std::string rpm_column;
+  std::vector<double> orders{2.0, 4.0};
 };
+
+/// The speed at each frame time, linearly interpolated from an rpm column sampled with x.
+std::vector<double> rpm_at(const std::vector<double>& rpm, double fs, double t0,
+                           const std::vector<double>& times) {
+  std::vector<double> out;
+  out.reserve(times.size());
+  for (const double t : times) {
+    const double u = std::clamp((t - t0) * fs, 0.0, static_cast<double>(rpm.size() - 1));
+    const auto i = std::min(static_cast<std::size_t>(u), rpm.size() - 1);
+    const std::size_t j = std::min(i + 1, rpm.size() - 1);
+    const double w = u - static_cast<double>(i);
+    out.push_back((1.0 - w) * rpm[i] + w * rpm[j]);
+  }
+  return out;
+}
 
 fft::StftOptions make_options(const Args& a, double fs) {
   fft::StftOptions o =
@@ -127,7 +144,14 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   }
   sift::cli::check_plot_outputs(a.plot);
   if (!a.wisdom.empty()) sift::cli::check_writable(a.wisdom);
-  const auto ch = sift::cli::load_input(a.in);
+  sift::cli::ReadOptions ro;
+  ro.sample_rate = a.in.sample_rate;
+  ro.allow_nonfinite = a.in.allow_nonfinite;
+  const sift::cli::Signal sig = sift::cli::read_signal(a.in.path, ro);
+  const auto ch = sift::cli::select_channel(sig, a.in.channel);
+  if (!a.rpm_column.empty() && !a.plot.wanted()) {
+    throw InputError("--rpm-column draws an rpm-frequency (Campbell) map: add --png or --svg");
+  }
   fft::StftOptions opts = make_options(a, ch.sample_rate);
   if (!a.wisdom.empty()) {
     opts.rigor = fft::Rigor::measure;
@@ -188,6 +212,22 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
             a.plot, fft::to_string(scaling) + " (dB)"),
         fmt::format("{} {} / hop {}", fft::to_string(opts.window.kind), opts.frame_size,
                     opts.hop()));
+    if (!a.rpm_column.empty()) {
+      // Campbell map: frames placed at the engine speed of their centre, orders drawn over.
+      const auto rpm = sift::cli::select_channel(sig, a.rpm_column).samples;
+      std::vector<double> x = rpm_at(rpm, ch.sample_rate, ch.start_time.value_or(0.0), times);
+      for (std::size_t k = 1; k < x.size(); ++k) {
+        if (!(x[k] > x[k - 1])) {
+          throw InputError(fmt::format(
+              "--rpm-column {}: the speed must rise from frame to frame for an rpm map (it "
+              "does not near t = {:.3f} s); use a run-up, or drop --rpm-column",
+              a.rpm_column, times[k]));
+        }
+      }
+      p.heatmap->x = x;
+      p.x.label = "engine speed (rpm)";
+      p.lines = plot::engine_order_lines(a.orders, x.front(), x.back());
+    }
     sift::cli::write_plot({.title = a.plot.title.empty() ? "STFT of " + ch.name : a.plot.title,
                            .panels = {std::move(p)}},
                           a.plot);
@@ -235,6 +275,12 @@ void setup(CLI::App& app, sift::cli::Globals& g) {
   sift::cli::add_input_options(cmd, a->in);
   cmd->add_option("-o,--output", a->output, "OUT.csv (time_s,<f0>,<f1>,...) or OUT.npy (+ .json)");
   sift::cli::add_plot_options(cmd, a->plot);
+  cmd->add_option("--rpm-column", a->rpm_column,
+                  "With --png/--svg: draw an rpm-frequency (Campbell) map, frames placed at the "
+                  "speed in this column (e.g. rpm of a `sift simulate sweep` trace)");
+  cmd->add_option("--orders", a->orders, "Engine-order lines over the Campbell map")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--wisdom", a->wisdom,
                   "Plan with FFTW_MEASURE, reading and updating FFTW wisdom in FILE (faster "
                   "repeated runs; results agree to rounding)");
