@@ -48,7 +48,7 @@ fuzz: deps
 	  work=build/fuzz/corpus-$$f; rm -rf $$work; mkdir -p $$work; \
 	  echo "fuzz: $$f for $(FUZZ_SECONDS) s"; \
 	  build/fuzz/tests/fuzz/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
-	    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=build/fuzz/ $$work tests/fuzz/corpus/$$f \
+	    -rss_limit_mb=2048 -seed=1 -print_final_stats=1 -artifact_prefix=build/fuzz/ $$work tests/fuzz/corpus/$$f \
 	    2> build/fuzz/fuzz_$$f.log || { tail -50 build/fuzz/fuzz_$$f.log; exit 1; }; \
 	  grep -E "^stat::number_of_executed_units|Done" build/fuzz/fuzz_$$f.log | tail -2; \
 	done

@@ -200,6 +200,19 @@ TEST(NpyIo, FuzzFoundHugeDtypeWidthAndShapeAreInputErrors) {
               HasSubstr("bad shape"));
 }
 
+// Regression: fuzz_audio found a 242-byte WAV whose LIST chunk holds sub-chunks claiming
+// 4 GiB; Debian's libsndfile 1.2.0 spins on it inside sf_open. The reader must refuse it
+// at once, from a file and from memory.
+TEST(BadInput, FuzzFoundListChunkHangIsRefusedQuickly) {
+  const std::string path =
+      sift::test::source_path("tests/fuzz/corpus/audio/regression-list-chunk-hang.wav");
+  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_audio(path); }),
+              HasSubstr("malformed WAV"));
+  const std::string bytes = sift::test::slurp(path);
+  EXPECT_THAT(input_error_of([&] { (void)sift::cli::parse_audio(bytes, "mem.wav"); }),
+              HasSubstr("mem.wav: malformed WAV"));
+}
+
 struct AudioCase {
   const char* ext;
   sift::cli::AudioEncoding enc;
@@ -291,7 +304,7 @@ TEST(BadInput, TruncatedWavIsRefused) {
               HasSubstr("cut.wav: truncated"));
   write_text(d / "stub.wav", full.substr(0, 30));
   EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "stub.wav"); }),
-              HasSubstr("stub.wav: not a readable audio file"));
+              HasSubstr("stub.wav: malformed WAV"));
 }
 
 TEST(BadInput, NonNumericCellNamesRowAndColumn) {

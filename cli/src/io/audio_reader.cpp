@@ -7,8 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string_view>
 #include <utility>
@@ -156,10 +159,69 @@ sf_count_t mem_read(void* ptr, sf_count_t count, void* user) {
 sf_count_t mem_write(const void*, sf_count_t, void*) { return 0; }
 sf_count_t mem_tell(void* user) { return static_cast<MemoryFile*>(user)->pos; }
 
+/// Walks the chunks of a RIFF/WAVE image before libsndfile sees it. Debian's libsndfile 1.2.0
+/// hangs on a WAVE whose LIST chunk holds sub-chunks claiming more bytes than the LIST has
+/// (found by fuzz_audio; tests/fuzz/corpus/audio/regression-list-chunk-hang.wav), so such
+/// files, and chunks other than `data` that run past the end, are refused here. A `data`
+/// chunk that runs past the end is left to the truncation check after reading. Other formats
+/// pass through unchanged. `read_at(offset, buffer, n)` returns false past the end.
+template <typename ReadAt>
+void check_riff_chunks(ReadAt&& read_at, std::uint64_t size, const std::string& name) {
+  unsigned char h[12];
+  if (size < 12 || !read_at(0, h, 12)) return;
+  if (std::memcmp(h, "RIFF", 4) != 0 || std::memcmp(h + 8, "WAVE", 4) != 0) return;
+  auto le32 = [](const unsigned char* p) {
+    return static_cast<std::uint64_t>(p[0]) | (static_cast<std::uint64_t>(p[1]) << 8) |
+           (static_cast<std::uint64_t>(p[2]) << 16) | (static_cast<std::uint64_t>(p[3]) << 24);
+  };
+  auto bad = [&](const std::string& why) {
+    return InputError(fmt::format("{}: malformed WAV: {}", name, why));
+  };
+  std::uint64_t pos = 12;
+  for (int chunks = 0; pos + 8 <= size; ++chunks) {
+    if (chunks > 100000) throw bad("more than 100000 chunks");
+    unsigned char c[8];
+    if (!read_at(pos, c, 8)) return;
+    const std::string id(reinterpret_cast<const char*>(c), 4);
+    const std::uint64_t len = le32(c + 4);
+    const std::uint64_t body = pos + 8;
+    if (id == "data") return;  // audio follows; its length is checked after reading
+    if (len > size - body) {
+      throw bad(fmt::format("chunk '{}' claims {} bytes, {} remain", id, len, size - body));
+    }
+    if (id == "LIST" && len >= 4) {
+      const std::uint64_t end = body + len;
+      for (std::uint64_t sub = body + 4; sub + 8 <= end;) {
+        unsigned char sh[8];
+        if (!read_at(sub, sh, 8)) return;
+        const std::uint64_t sublen = le32(sh + 4);
+        if (sublen > end - (sub + 8)) {
+          throw bad(fmt::format("LIST sub-chunk claims {} bytes, {} remain in the LIST", sublen,
+                                end - (sub + 8)));
+        }
+        sub += 8 + sublen + (sublen & 1);
+      }
+    }
+    pos = body + len + (len & 1);
+  }
+}
+
 }  // namespace
 
 Signal read_audio(const std::string& path, const ReadOptions& opts) {
   check_readable(path);
+  {
+    std::ifstream in(path, std::ios::binary);
+    const auto size = static_cast<std::uint64_t>(std::filesystem::file_size(path));
+    check_riff_chunks(
+        [&](std::uint64_t off, unsigned char* buf, std::size_t n) {
+          in.clear();
+          in.seekg(static_cast<std::streamoff>(off));
+          in.read(reinterpret_cast<char*>(buf), static_cast<std::streamsize>(n));
+          return in.gcount() == static_cast<std::streamsize>(n);
+        },
+        size, path);
+  }
   SF_INFO info{};
   SndfilePtr file(sf_open(path.c_str(), SFM_READ, &info));
   if (!file) {
@@ -169,6 +231,13 @@ Signal read_audio(const std::string& path, const ReadOptions& opts) {
 }
 
 Signal parse_audio(const std::string& bytes, const std::string& name, const ReadOptions& opts) {
+  check_riff_chunks(
+      [&](std::uint64_t off, unsigned char* buf, std::size_t n) {
+        if (off > bytes.size() || n > bytes.size() - off) return false;
+        std::memcpy(buf, bytes.data() + off, n);
+        return true;
+      },
+      bytes.size(), name);
   SF_VIRTUAL_IO io{&mem_length, &mem_seek, &mem_read, &mem_write, &mem_tell};
   MemoryFile mem{&bytes};
   SF_INFO info{};
