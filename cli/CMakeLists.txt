@@ -4,7 +4,8 @@
 file(GLOB SIFT_CLI_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/plot/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/study/*.cpp)
 add_library(sift_cli_core STATIC ${SIFT_CLI_CORE_SOURCES})
 target_include_directories(sift_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(sift_cli_core PUBLIC cxx_std_20)

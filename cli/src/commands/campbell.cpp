@@ -3,6 +3,8 @@
 // frequencies of the DCT powertrain over an rpm range, per gear, and the crossings where they
 // meet (the resonance points of the paper's Fig. 15). With an rpm-following absorber the
 // natural frequencies vary with rpm (Fig. 18/19); the crossings are then found on the grid.
+#include "core/campbell.hpp"
+
 #include <fmt/core.h>
 #include <fmt/format.h>
 
@@ -25,77 +27,6 @@ namespace dct = sift::sim::dct;
 using nlohmann::json;
 using sift::cli::InputError;
 
-/// One engine order meeting one natural frequency.
-struct Crossing {
-  int point = 0;  ///< 1-based, in order of gear then rpm (the paper's "resonance point" labels)
-  int gear = 0;
-  double order = 0.0;
-  int mode = 0;  ///< numbered as `sift modes` does (mode 1 = rigid)
-  double rpm = 0.0;
-  double frequency = 0.0;  ///< Hz
-};
-
-/// Everything a Campbell diagram shows (table, and later a plot).
-struct Campbell {
-  std::vector<double> rpm;
-  std::vector<double> orders;
-  std::vector<int> gears;
-  /// Per gear: rows = rpm, cols = oscillating modes (ascending; NaN where missing).
-  std::vector<Eigen::MatrixXd> natural;
-  std::vector<int> first_mode;  ///< per gear: the mode number of column 0
-  std::vector<Crossing> crossings;
-};
-
-Campbell campbell(const dct::Parameters& p, const std::vector<int>& gears,
-                  const std::vector<double>& orders, double rpm_lo, double rpm_hi,
-                  std::size_t points, sim::InertiaVariant variant) {
-  Campbell c;
-  c.orders = orders;
-  c.gears = gears;
-  for (std::size_t k = 0; k < points; ++k) {
-    c.rpm.push_back(rpm_lo +
-                    (rpm_hi - rpm_lo) * static_cast<double>(k) / static_cast<double>(points - 1));
-  }
-  c.rpm.back() = rpm_hi;
-  for (const int gear : gears) {
-    const sim::Network net = dct::gear_network(p, gear);
-    const auto tf = sim::transient_frequencies(net, c.rpm, c.rpm, variant);
-    int rigid = 0;
-    for (const auto& m : sim::modes(sim::assemble(net, {.variant = variant, .rpm = rpm_lo}))) {
-      if (!(m.frequency > 0.0)) ++rigid;
-    }
-    c.natural.push_back(tf.frequency);
-    c.first_mode.push_back(rigid + 1);
-    for (Eigen::Index j = 0; j < tf.frequency.cols(); ++j) {
-      for (const double order : orders) {
-        const auto gap = [&](std::size_t k) {
-          return order * c.rpm[k] / 60.0 - tf.frequency(static_cast<Eigen::Index>(k), j);
-        };
-        for (std::size_t k = 0; k < points; ++k) {
-          const double d0 = gap(k);
-          double rpm = std::nan("");
-          if (d0 == 0.0) {
-            rpm = c.rpm[k];
-          } else if (k + 1 < points && d0 * gap(k + 1) < 0.0) {
-            const double d1 = gap(k + 1);
-            rpm = c.rpm[k] + (c.rpm[k + 1] - c.rpm[k]) * d0 / (d0 - d1);
-          }
-          if (std::isnan(rpm)) continue;
-          c.crossings.push_back(
-              {0, gear, order, rigid + 1 + static_cast<int>(j), rpm, order * rpm / 60.0});
-        }
-      }
-    }
-  }
-  std::stable_sort(c.crossings.begin(), c.crossings.end(),
-                   [](const Crossing& a, const Crossing& b) {
-                     return a.gear != b.gear ? a.gear < b.gear : a.rpm < b.rpm;
-                   });
-  for (std::size_t i = 0; i < c.crossings.size(); ++i)
-    c.crossings[i].point = static_cast<int>(i + 1);
-  return c;
-}
-
 struct Args {
   sift::cli::PowertrainArgs powertrain;
   sift::cli::AbsorberArgs absorber;
@@ -107,42 +38,6 @@ struct Args {
   std::string path;
   sift::cli::PlotArgs plot;
 };
-
-/// Fig. 15: the engine-order lines, every gear's natural frequencies over rpm, and the
-/// crossings marked and numbered.
-sift::cli::plot::Figure campbell_figure(const Campbell& c, const std::string& title) {
-  namespace plot = sift::cli::plot;
-  plot::Panel p;
-  p.x.label = "engine speed (rpm)";
-  p.y.label = "frequency (Hz)";
-  for (const double o : c.orders) {
-    std::vector<double> f;
-    for (const double r : c.rpm) f.push_back(o * r / 60.0);
-    p.lines.push_back({.x = c.rpm, .y = f, .width = 2.0, .label = fmt::format("order {:g}", o)});
-  }
-  for (std::size_t gi = 0; gi < c.gears.size(); ++gi) {
-    const Eigen::MatrixXd& f = c.natural[gi];
-    for (Eigen::Index j = 0; j < f.cols(); ++j) {
-      p.lines.push_back(
-          {.x = c.rpm,
-           .y = std::vector<double>(f.col(j).data(), f.col(j).data() + f.rows()),
-           .width = 1.0,
-           .dashed = true,
-           .label = j == 0 && c.gears.size() > 1
-                        ? fmt::format("gear {} modes", c.gears[gi])
-                        : (c.gears.size() == 1 && j == 0 ? "natural frequencies" : "")});
-    }
-  }
-  plot::Markers m;
-  m.label = "resonance points";
-  for (const auto& x : c.crossings) {
-    m.x.push_back(x.rpm);
-    m.y.push_back(x.frequency);
-    m.texts.push_back(fmt::format("{}", x.point));
-  }
-  if (!m.x.empty()) p.markers.push_back(std::move(m));
-  return {.title = title, .panels = {std::move(p)}};
-}
 
 void run(const Args& a, const CLI::App* cmd, const sift::cli::Globals& g) {
   if (!a.path.empty()) sift::cli::check_writable(a.path);
@@ -162,32 +57,17 @@ void run(const Args& a, const CLI::App* cmd, const sift::cli::Globals& g) {
   if (orders.empty()) throw InputError("--orders: the configuration has no harmonics; give some");
   const auto gears = sift::cli::parse_gears(a.gear, p, "--gear");
   const sim::InertiaVariant variant = sift::cli::variant_of(a.powertrain.variant);
-  const Campbell c = campbell(p, gears, orders, lo, hi, a.points, variant);
+  const sift::cli::Campbell c = sift::cli::campbell(p, gears, orders, lo, hi, a.points, variant);
 
-  sift::cli::Table t;
-  t.names.push_back("rpm");
-  t.columns.push_back(c.rpm);
-  for (const double o : c.orders) {
-    t.names.push_back(fmt::format("order_{:g}_hz", o));
-    std::vector<double> line;
-    for (const double r : c.rpm) line.push_back(o * r / 60.0);
-    t.columns.push_back(std::move(line));
-  }
-  for (std::size_t gi = 0; gi < c.gears.size(); ++gi) {
-    const Eigen::MatrixXd& f = c.natural[gi];
-    for (Eigen::Index j = 0; j < f.cols(); ++j) {
-      t.names.push_back(
-          fmt::format("gear{}_mode{}_hz", c.gears[gi], c.first_mode[gi] + static_cast<int>(j)));
-      t.columns.emplace_back(f.col(j).data(), f.col(j).data() + f.rows());
-    }
-  }
+  const sift::cli::Table t = sift::cli::campbell_table(c);
   const sift::cli::Provenance prov = sift::cli::provenance(cmd, g);
   if (!a.path.empty()) sift::cli::write_table(a.path, t, prov);
   if (a.plot.wanted()) {
     sift::cli::write_plot(
-        campbell_figure(c, a.plot.title.empty() ? fmt::format("Campbell diagram ({} variant)",
-                                                              sift::cli::variant_name(variant))
-                                                : a.plot.title),
+        sift::cli::campbell_figure(
+            c, a.plot.title.empty()
+                   ? fmt::format("Campbell diagram ({} variant)", sift::cli::variant_name(variant))
+                   : a.plot.title),
         a.plot);
   }
 
