@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "csv.hpp"
 #include "run_sift.hpp"
 
 namespace {
@@ -33,31 +34,9 @@ std::string write_input(const TempDir& dir, std::size_t n) {
   return path;
 }
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-};
-
-Csv read_csv(const std::string& path) {
-  std::ifstream in(path);
-  Csv c;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream ss(line);
-    std::string cell;
-    std::vector<std::string> cells;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (c.header.empty()) {
-      c.header = cells;
-      continue;
-    }
-    std::vector<double> row;
-    for (const auto& s : cells) row.push_back(std::stod(s));
-    c.rows.push_back(row);
-  }
-  return c;
-}
+using sift::test::Csv;
+using sift::test::parse_csv;
+using sift::test::read_csv;
 
 TEST(SiftEmd, WritesCompleteImfsAndSummary) {
   TempDir dir;

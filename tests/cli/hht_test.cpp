@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "csv.hpp"
 #include "run_sift.hpp"
 
 namespace {
@@ -22,31 +23,9 @@ using testing::HasSubstr;
 constexpr double kFs = 1000.0;
 constexpr std::size_t kN = 4000;
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-};
-
-Csv parse_csv(const std::string& text) {
-  Csv c;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    std::string cell;
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    if (c.header.empty()) {
-      c.header = cells;
-      continue;
-    }
-    std::vector<double> row;
-    for (const auto& s : cells) row.push_back(std::strtod(s.c_str(), nullptr));
-    c.rows.push_back(row);
-  }
-  return c;
-}
+using sift::test::Csv;
+using sift::test::parse_csv;
+using sift::test::read_csv;
 
 // time_s,x,rpm: x switches from f1 to f2 at 2 s (phase-continuous); rpm ramps 600 -> 3000.
 // With f1 = f2 = 0 the signal is the second order of the rpm ramp instead.

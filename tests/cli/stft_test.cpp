@@ -14,6 +14,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "csv.hpp"
 #include "run_sift.hpp"
 #include "signals.hpp"
 
@@ -35,30 +36,9 @@ std::string write_signal(const TempDir& d, const std::string& name, const std::v
   return d / name;
 }
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-};
-
-/// sift's CSV output: '#' provenance lines, a header, numeric rows.
-Csv read_csv(const std::string& path) {
-  std::ifstream in(path);
-  Csv c;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream ss(line);
-    std::string cell;
-    if (c.header.empty()) {
-      while (std::getline(ss, cell, ',')) c.header.push_back(cell);
-      continue;
-    }
-    std::vector<double> row;
-    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
-    c.rows.push_back(std::move(row));
-  }
-  return c;
-}
+using sift::test::Csv;
+using sift::test::parse_csv;
+using sift::test::read_csv;
 
 TEST(SiftStft, ScipyPresetWritesAbsOfScipyStftTransposed) {
   TempDir d;

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "../support/run_sift.hpp"
+#include "run_sift.hpp"
 #include "study/analysis.hpp"
 
 namespace {

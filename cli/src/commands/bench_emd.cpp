@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bench_util.hpp"
 #include "core/command.hpp"
 #include "core/errors.hpp"
 #include "io/writers.hpp"
@@ -25,26 +26,10 @@ namespace hht = sift::hht;
 
 struct Args {
   std::vector<std::size_t> sizes = {10000, 100000, 1000000};
-  double min_time = 0.5;  // seconds of repetitions per measurement
-  std::string json;
+  sift::cli::BenchOutputArgs out;
 };
 
-template <class F>
-double best_time(F&& f, double min_time) {
-  using clock = std::chrono::steady_clock;
-  double best = 1e300, spent = 0.0;
-  int reps = 0;
-  while (reps < 3 || spent < min_time) {
-    const auto t0 = clock::now();
-    f();
-    const double s = std::chrono::duration<double>(clock::now() - t0).count();
-    best = std::min(best, s);
-    spent += s;
-    ++reps;
-    if (reps > 100000) break;
-  }
-  return best;
-}
+using sift::cli::best_time;
 
 void run(const Args& a, const sift::cli::Globals& g) {
   nlohmann::json records = nlohmann::json::array();
@@ -68,10 +53,10 @@ void run(const Args& a, const sift::cli::Globals& g) {
           for (const auto& s : d.stats) siftings += s.siftings;
           imfs = d.size();
         },
-        a.min_time);
+        a.out.min_time);
     const sift::fft::RealPlan plan(n);
     std::vector<std::complex<double>> spec(plan.spectrum_size());
-    const double fft_s = best_time([&] { plan.forward(x, spec); }, a.min_time);
+    const double fft_s = best_time([&] { plan.forward(x, spec); }, a.out.min_time);
     const double ns = emd_s * 1e9 / (static_cast<double>(n) * static_cast<double>(siftings));
     records.push_back({{"n", n},
                        {"emd_s", emd_s},
@@ -105,13 +90,7 @@ void run(const Args& a, const sift::cli::Globals& g) {
   }
   for (auto& r : records) r["time_exponent"] = exponent;
   if (!g.quiet) fmt::print("time ~ N^{:.3f}\n", exponent);
-  if (!a.json.empty()) {
-    if (a.json == "-") {
-      fmt::print("{}\n", records.dump(2));
-    } else {
-      sift::cli::write_json(a.json, records);
-    }
-  }
+  sift::cli::write_bench_records(a.out, records);
 }
 
 void setup(CLI::App& bench, sift::cli::Globals& g) {
@@ -119,9 +98,7 @@ void setup(CLI::App& bench, sift::cli::Globals& g) {
       "emd", "EMD of white noise (10 siftings per IMF) against FFTW r2c on the same signal");
   auto a = std::make_shared<Args>();
   cmd->add_option("--sizes", a->sizes, "Signal lengths")->delimiter(',');
-  cmd->add_option("--min-time", a->min_time, "Seconds of repetitions per measurement")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--json", a->json, "Write the records as JSON to FILE ('-' = stdout)");
+  sift::cli::add_bench_output_options(cmd, a->out);
   cmd->callback([a, &g] { run(*a, g); });
 }
 

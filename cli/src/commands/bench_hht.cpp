@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bench_util.hpp"
 #include "core/command.hpp"
 #include "core/errors.hpp"
 #include "io/writers.hpp"
@@ -33,23 +34,10 @@ struct Args {
   std::size_t hop = 128;
   double fs = 8192.0;
   std::string if_method = "analytic";
-  double min_time = 0.5;
-  std::string json;
+  sift::cli::BenchOutputArgs out;
 };
 
-template <class F>
-double best_time(F&& f, double min_time) {
-  using clock = std::chrono::steady_clock;
-  double best = 1e300, spent = 0.0;
-  for (int reps = 0; (reps < 3 || spent < min_time) && reps < 100000; ++reps) {
-    const auto t0 = clock::now();
-    f();
-    const double s = std::chrono::duration<double>(clock::now() - t0).count();
-    best = std::min(best, s);
-    spent += s;
-  }
-  return best;
-}
+using sift::cli::best_time;
 
 // A run-up-like test signal: a chirp (2 % to 20 % of fs), a steady tone and seeded noise.
 std::vector<double> signal(std::size_t n, double fs) {
@@ -89,7 +77,7 @@ void run(const Args& a, const sift::cli::Globals& g) {
     if (n < a.frame) throw sift::cli::InputError(fmt::format("--sizes: {} is below --frame", n));
     const auto x = signal(n, a.fs);
     hht::Decomposition d;
-    const double emd_s = best_time([&] { d = hht::emd(x, eo); }, a.min_time);
+    const double emd_s = best_time([&] { d = hht::emd(x, eo); }, a.out.min_time);
     std::size_t steps = 0;
     const double spec_s = best_time(
         [&] {
@@ -99,14 +87,14 @@ void run(const Args& a, const sift::cli::Globals& g) {
           steps = s.steps();
           if (m.size() == 0) throw sift::cli::ComputeError("empty spectrum");
         },
-        a.min_time);
+        a.out.min_time);
     std::size_t frames = 0;
     const double stft_s = best_time(
         [&] {
           const auto s = fft::spectrogram(x, st, fft::SpectrumScaling::power);
           frames = s.frames();
         },
-        a.min_time);
+        a.out.min_time);
     const double ratio = (emd_s + spec_s) / stft_s;
     records.push_back({{"n", n},
                        {"imfs", d.size()},
@@ -124,13 +112,7 @@ void run(const Args& a, const sift::cli::Globals& g) {
                  d.size(), emd_s, spec_s, stft_s, steps, ratio, spec_s / stft_s);
     }
   }
-  if (!a.json.empty()) {
-    if (a.json == "-") {
-      fmt::print("{}\n", records.dump(2));
-    } else {
-      sift::cli::write_json(a.json, records);
-    }
-  }
+  sift::cli::write_bench_records(a.out, records);
 }
 
 void setup(CLI::App& bench, sift::cli::Globals& g) {
@@ -144,9 +126,7 @@ void setup(CLI::App& bench, sift::cli::Globals& g) {
       ->check(CLI::Range(1, 1 << 20));
   cmd->add_option("--fs", a->fs, "Sample rate, Hz")->check(CLI::PositiveNumber);
   cmd->add_option("--if", a->if_method, "analytic | nht | dq | gzc");
-  cmd->add_option("--min-time", a->min_time, "Seconds of repetitions per measurement")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--json", a->json, "Write the records as JSON to FILE ('-' = stdout)");
+  sift::cli::add_bench_output_options(cmd, a->out);
   cmd->callback([a, &g] { run(*a, g); });
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bench_util.hpp"
 #include "core/command.hpp"
 #include "core/errors.hpp"
 #include "io/writers.hpp"
@@ -28,24 +29,10 @@ struct Args {
   std::vector<std::size_t> frames = {256, 1024, 4096};
   std::size_t length = 1 << 20;
   std::size_t hop_divisor = 4;
-  double min_time = 0.3;
-  std::string json;
+  sift::cli::BenchOutputArgs out{.min_time = 0.3, .json = {}};
 };
 
-/// Fastest of repeated runs of f, repeating for at least `budget` seconds and 3 runs.
-template <class F>
-double fastest_run(F&& f, double budget) {
-  using clock = std::chrono::steady_clock;
-  double fastest = 1e300;
-  const auto start = clock::now();
-  for (int run = 0; run < 3 || std::chrono::duration<double>(clock::now() - start).count() < budget;
-       ++run) {
-    const auto t0 = clock::now();
-    f();
-    fastest = std::min(fastest, std::chrono::duration<double>(clock::now() - t0).count());
-  }
-  return fastest;
-}
+using sift::cli::best_time;
 
 void run(const Args& a, const sift::cli::Globals& g) {
   if (a.hop_divisor == 0) throw sift::cli::InputError("--hop-divisor must be at least 1");
@@ -65,7 +52,7 @@ void run(const Args& a, const sift::cli::Globals& g) {
           fmt::format("--length {} is below the frame {}", a.length, frame));
     fft::Spectrogram s;
     fft::stft(x, opts, s);  // plans and sizes the output outside the timing
-    const double stft_s = fastest_run([&] { fft::stft(x, opts, s); }, a.min_time);
+    const double stft_s = best_time([&] { fft::stft(x, opts, s); }, a.out.min_time);
 
     // Raw: the same number of frames, each a full frame of the signal (the last ones clamped
     // inside x), into a frames x bins buffer.
@@ -73,14 +60,14 @@ void run(const Args& a, const sift::cli::Globals& g) {
     const auto plan = fft::cached_real_plan(frame);
     std::vector<std::complex<double>> out(count * bins);
     const std::span<const double> xs(x);
-    const double raw_s = fastest_run(
+    const double raw_s = best_time(
         [&] {
           for (std::size_t k = 0; k < count; ++k) {
             const std::size_t start = std::min(k * hop, a.length - frame);
             plan->forward(xs.subspan(start, frame), std::span(out).subspan(k * bins, bins));
           }
         },
-        a.min_time);
+        a.out.min_time);
     const double ratio = stft_s / raw_s;
     const double rate = static_cast<double>(a.length) / stft_s;
     records.push_back({{"frame", frame},
@@ -95,11 +82,7 @@ void run(const Args& a, const sift::cli::Globals& g) {
       fmt::print("{:>7} {:>6} {:>8} {:>11.6f} {:>11.6f} {:>7.3f} {:>12.1f}\n", frame, hop, count,
                  stft_s, raw_s, ratio, rate / 1e6);
   }
-  if (a.json == "-") {
-    fmt::print("{}\n", records.dump(2));
-  } else if (!a.json.empty()) {
-    sift::cli::write_json(a.json, records);
-  }
+  sift::cli::write_bench_records(a.out, records);
 }
 
 void setup(CLI::App& bench, sift::cli::Globals& g) {
@@ -109,9 +92,7 @@ void setup(CLI::App& bench, sift::cli::Globals& g) {
   cmd->add_option("--frames", a->frames, "Frame sizes")->delimiter(',');
   cmd->add_option("--length", a->length, "Signal length in samples")->check(CLI::PositiveNumber);
   cmd->add_option("--hop-divisor", a->hop_divisor, "hop = frame / this");
-  cmd->add_option("--min-time", a->min_time, "Seconds of repetitions per measurement")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--json", a->json, "Write the records as JSON to FILE ('-' = stdout)");
+  sift::cli::add_bench_output_options(cmd, a->out);
   cmd->callback([a, &g] { run(*a, g); });
 }
 

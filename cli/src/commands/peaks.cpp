@@ -13,6 +13,7 @@
 
 #include "core/command.hpp"
 #include "core/errors.hpp"
+#include "core/fft_args.hpp"
 #include "core/options.hpp"
 #include "io/writers.hpp"
 #include "sift/fft/stft.hpp"
@@ -29,9 +30,9 @@ struct Args {
   std::string method = "dominant";
   std::string interpolation = "gaussian";
   std::size_t frame = 1024;
-  std::optional<std::size_t> hop;
+  sift::cli::HopArgs hop;
   std::optional<std::size_t> nfft;
-  std::string window = "hann";
+  sift::cli::WindowArgs window;
   double max_rate = 0.0;
   double jump_penalty = 0.0;
 };
@@ -47,10 +48,11 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   sift::cli::check_writable(a.output);
   const auto ch = sift::cli::load_input(a.in);
   fft::StftOptions o{.frame_size = a.frame,
-                     .hop_size = a.hop.value_or(a.frame / 4 > 0 ? a.frame / 4 : 1),
+                     .hop_size = sift::cli::resolve_hop(a.hop, a.frame, "--frame")
+                                     .value_or(a.frame / 4 > 0 ? a.frame / 4 : 1),
                      .nfft = a.nfft.value_or(2 * a.frame),  // 2x padding: gaussian < 0.004 bin
                      .sample_rate = ch.sample_rate};
-  o.window.kind = fft::parse_window(a.window);
+  sift::cli::apply_window(a.window, o.window);
   o.validate();
   const fft::MagnitudeSpectrogram s = fft::spectrogram(ch.samples, o, fft::SpectrumScaling::peak);
   if (s.frames() == 0)
@@ -89,9 +91,9 @@ void setup(CLI::App& app, sift::cli::Globals& g) {
   cmd->add_option("--interp", a->interpolation, "none | parabolic | gaussian | hann")
       ->check(CLI::IsMember({"none", "parabolic", "gaussian", "hann"}));
   cmd->add_option("--frame", a->frame, "Frame length in samples");
-  cmd->add_option("--hop", a->hop, "Samples between frames [frame/4]");
+  sift::cli::add_hop_options(cmd, a->hop, "--frame", "frame/4");
   cmd->add_option("--nfft", a->nfft, "DFT length [2 x frame: halves the interpolation error]");
-  cmd->add_option("--window", a->window, "Window (see sift stft --help)");
+  sift::cli::add_window_options(cmd, a->window);
   cmd->add_option("--max-rate", a->max_rate,
                   "ridge: largest |df/dt| followed, Hz/s (0 = one bin per frame)")
       ->check(CLI::NonNegativeNumber);

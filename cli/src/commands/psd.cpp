@@ -14,6 +14,7 @@
 
 #include "core/command.hpp"
 #include "core/errors.hpp"
+#include "core/fft_args.hpp"
 #include "core/options.hpp"
 #include "io/writers.hpp"
 
@@ -26,9 +27,9 @@ struct Args {
   sift::cli::InputArgs in;
   std::string output;
   std::size_t segment = 256;
-  std::optional<std::size_t> hop, overlap, nfft;
-  std::string window = "hann";
-  std::optional<double> beta, alpha;
+  std::optional<std::size_t> nfft;
+  sift::cli::HopArgs hop;
+  sift::cli::WindowArgs window;
   std::string detrend = "constant";
   std::string average = "mean";
   std::string scaling = "psd";
@@ -40,18 +41,9 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   sift::cli::check_writable(a.output);
   const auto ch = sift::cli::load_input(a.in);
   fft::WelchOptions o{.segment_size = a.segment, .sample_rate = ch.sample_rate};
-  if (a.hop && a.overlap) throw InputError("--hop and --overlap: give one of them, not both");
-  if (a.hop) o.hop_size = *a.hop;
-  if (a.overlap) {
-    if (*a.overlap >= a.segment)
-      throw InputError(
-          fmt::format("--overlap {} must be below --segment {}", *a.overlap, a.segment));
-    o.hop_size = a.segment - *a.overlap;
-  }
+  if (const auto hop = sift::cli::resolve_hop(a.hop, a.segment, "--segment")) o.hop_size = *hop;
   if (a.nfft) o.nfft = *a.nfft;
-  o.window.kind = fft::parse_window(a.window);
-  if (a.beta) o.window.beta = *a.beta;
-  if (a.alpha) o.window.alpha = *a.alpha;
+  sift::cli::apply_window(a.window, o.window);
   o.detrend = a.detrend == "none" ? fft::Detrend::none : fft::Detrend::constant;
   o.average = a.average == "median" ? fft::Average::median : fft::Average::mean;
   o.validate();
@@ -86,12 +78,9 @@ void setup(CLI::App& app, sift::cli::Globals& g) {
   sift::cli::add_input_options(cmd, a->in);
   cmd->add_option("-o,--output", a->output, "OUT.csv | OUT.npy | OUT.json")->required();
   cmd->add_option("--segment", a->segment, "Segment length in samples (nperseg)");
-  cmd->add_option("--hop", a->hop, "Samples between segments [segment/2]");
-  cmd->add_option("--overlap", a->overlap, "Overlap in samples (instead of --hop)");
+  sift::cli::add_hop_options(cmd, a->hop, "--segment", "segment/2");
   cmd->add_option("--nfft", a->nfft, "DFT length >= segment [segment]");
-  cmd->add_option("--window", a->window, "Window (see sift stft --help)");
-  cmd->add_option("--beta", a->beta, "Kaiser beta [8.6]");
-  cmd->add_option("--alpha", a->alpha, "Tukey alpha [0.5]");
+  sift::cli::add_window_options(cmd, a->window);
   cmd->add_option("--detrend", a->detrend, "none | constant")
       ->check(CLI::IsMember({"none", "constant"}));
   cmd->add_option("--average", a->average, "mean | median (bias-corrected)")

@@ -18,6 +18,7 @@
 
 #include "core/command.hpp"
 #include "core/errors.hpp"
+#include "core/fft_args.hpp"
 #include "core/options.hpp"
 #include "core/plot_output.hpp"
 #include "io/atomic_file.hpp"
@@ -32,10 +33,9 @@ struct Args {
   sift::cli::InputArgs in;
   std::string output;
   std::string preset = "default";
-  std::optional<std::size_t> frame, hop, overlap, nfft;
-  std::optional<std::string> window;
-  std::optional<double> beta, alpha;
-  bool symmetric = false;
+  std::optional<std::size_t> frame, nfft;
+  sift::cli::HopArgs hop;
+  sift::cli::WindowArgs window;
   bool no_center = false;
   std::optional<std::string> padding;
   bool pad_end = false;
@@ -71,17 +71,12 @@ fft::StftOptions make_options(const Args& a, double fs) {
       a.preset == "scipy" ? fft::StftOptions::scipy(a.frame.value_or(256), fs) : fft::StftOptions{};
   o.sample_rate = fs;
   if (a.frame) o.frame_size = *a.frame;
-  if (a.hop && a.overlap) throw InputError("--hop and --overlap: give one of them, not both");
-  if (a.hop) o.hop_size = *a.hop;
-  if (a.overlap) {
-    o.hop_size = 0;
-    o.overlap = *a.overlap;
+  if (const auto hop = sift::cli::resolve_hop(a.hop, o.frame_size, "--frame")) {
+    o.hop_size = *hop;
+    o.overlap = 0;
   }
   if (a.nfft) o.nfft = *a.nfft;
-  if (a.window) o.window.kind = fft::parse_window(*a.window);
-  if (a.beta) o.window.beta = *a.beta;
-  if (a.alpha) o.window.alpha = *a.alpha;
-  if (a.symmetric) o.window.symmetry = fft::Symmetry::symmetric;
+  sift::cli::apply_window(a.window, o.window);
   if (a.no_center) o.center = false;
   if (a.padding) o.padding = *a.padding == "zeros" ? fft::Padding::zeros : fft::Padding::reflect;
   if (a.pad_end) o.pad_end = true;
@@ -290,15 +285,9 @@ void setup(CLI::App& app, sift::cli::Globals& g) {
       ->check(CLI::IsMember({"default", "scipy"}));
   cmd->add_option("--frame", a->frame,
                   "Frame (window) length in samples [default 1024; scipy 256]");
-  cmd->add_option("--hop", a->hop, "Samples between frames [default 256; scipy frame/2]");
-  cmd->add_option("--overlap", a->overlap, "Overlap in samples (instead of --hop)");
+  sift::cli::add_hop_options(cmd, a->hop, "--frame", "default 256; scipy frame/2");
   cmd->add_option("--nfft", a->nfft, "DFT length >= frame (zero padding) [default frame]");
-  cmd->add_option("--window", a->window,
-                  "rectangular | hann | hamming | blackman | blackman_harris | flat_top | kaiser | "
-                  "tukey [hann]");
-  cmd->add_option("--beta", a->beta, "Kaiser beta [8.6]");
-  cmd->add_option("--alpha", a->alpha, "Tukey alpha [0.5]");
-  cmd->add_flag("--symmetric", a->symmetric, "Symmetric window instead of periodic (DFT-even)");
+  sift::cli::add_window_options(cmd, a->window, true);
   cmd->add_flag("--no-center", a->no_center, "Frames start at sample 0 instead of being centred");
   cmd->add_option("--padding", a->padding, "Centring pad: zeros | reflect [reflect; scipy zeros]")
       ->check(CLI::IsMember({"zeros", "reflect"}));
