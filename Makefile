@@ -1,5 +1,6 @@
 # Sift — the two commands of the README's Quick start, and a few more.
 #   make demo   install missing Debian packages, build Release, run the flagship demo
+#   make study  the paper's whole study into build/study (sift study; about 2 minutes)
 #   make test   install, build Release, run the whole test suite through ctest
 #   make asan   the test suite under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make format / format-check, make fuzz, make bench, make clean
@@ -10,7 +11,7 @@ FUZZ_SECONDS ?= 60
 SIFT := build/release/bin/sift
 FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null | grep -v '^tests/include_check/bad_tree/')
 
-.PHONY: all deps configure build demo test asan format format-check fuzz bench clean
+.PHONY: all deps configure build demo study test asan format format-check fuzz bench clean
 
 all: build
 
@@ -25,6 +26,9 @@ build: configure
 
 demo: build
 	@samples/demo.sh $(SIFT)
+
+study: build
+	$(SIFT) study build/study --force
 
 test: build
 	ctest --preset release -j $(JOBS)

@@ -189,6 +189,12 @@ TEST(StudyHelpers, EnvelopeKeepsEveryColumnsExtremes) {
   }
 }
 
+TEST(StudyHelpers, SlugMakesPlainFileNames) {
+  EXPECT_EQ(sift::cli::study::slug("STFT (Hann 512, hop 64)"), "stft_hann_512_hop_64");
+  EXPECT_EQ(sift::cli::study::slug("HHT, ICEEMDAN"), "hht_iceemdan");
+  EXPECT_EQ(sift::cli::study::slug("--"), "");
+}
+
 TEST(StudyHelpers, ReportTableRejectsRaggedRows) {
   sift::cli::study::Report r;
   r.table({"a", "b"}, {{"1", "2"}});

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -131,6 +132,20 @@ plot::Line envelope_line(std::span<const double> t, std::span<const double> y,
   }
   l.width = 1.0;
   return l;
+}
+
+std::string slug(const std::string& label) {
+  std::string s;
+  for (const char ch : label) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (std::isalnum(u) != 0) {
+      s += static_cast<char>(std::tolower(u));
+    } else if (!s.empty() && s.back() != '_') {
+      s += '_';
+    }
+  }
+  while (!s.empty() && s.back() == '_') s.pop_back();
+  return s;
 }
 
 plot::Panel map_panel(const TimeFrequency& a, const std::string& title, double db_range) {

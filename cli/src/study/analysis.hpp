@@ -58,6 +58,10 @@ struct Grid {
 [[nodiscard]] plot::Line envelope_line(std::span<const double> t, std::span<const double> y,
                                        std::size_t columns = 1500);
 
+/// A file-name part from a label: lower-case letters and digits, runs of anything else as one
+/// '_' ("STFT (Hann 512, hop 64)" -> "stft_hann_512_hop_64").
+[[nodiscard]] std::string slug(const std::string& label);
+
 /// A heat-map panel of a TimeFrequency (dB), with its dominant track drawn over it.
 [[nodiscard]] plot::Panel map_panel(const TimeFrequency& a, const std::string& title,
                                     double db_range = 60.0);

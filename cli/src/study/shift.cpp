@@ -115,10 +115,7 @@ void shift_stage(Context& c) {
                   {"track_p10_hz", percentile(m.track_f, 10)},
                   {"track_p90_hz", percentile(m.track_f, 90)}});
     Table tr{.names = {"time_s", "freq_hz"}, .columns = {m.track_t, m.track_f}};
-    std::string file = m.label;
-    std::replace(file.begin(), file.end(), ' ', '_');
-    std::erase(file, ',');
-    c.csv("fig12_track_" + file + ".csv", tr);
+    c.csv("fig12_track_" + slug(m.label) + ".csv", tr);
   }
   c.results()["shift_2_3"] = jm;
   c.results()["order2_hz"] = f2;
