@@ -54,3 +54,15 @@ set_tests_properties(IncludeDirectionCatchesViolation PROPERTIES
 if(SIFT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The installed package works for a project outside Sift: install into a scratch prefix,
+# find_package(sift) from a consumer project, build it and run it (tests/package). Skipped under
+# sanitizers, whose instrumented libraries would need the consumer built the same way.
+if(SIFT_INSTALL AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME PackageConsumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-consumer
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+  set_tests_properties(PackageConsumer PROPERTIES LABELS package TIMEOUT 600)
+endif()

@@ -1,0 +1,8 @@
+# A project outside Sift that uses the installed package: find_package(sift) and the three
+# libraries through their exported targets. Built and run by the PackageConsumer test.
+cmake_minimum_required(VERSION 3.25)
+project(sift_consumer LANGUAGES CXX)
+find_package(sift 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE sift::fft sift::hht sift::sim)
+target_compile_features(consumer PRIVATE cxx_std_20)
