@@ -37,3 +37,4 @@ echo "dominant frequency by HHT  (most frequent along the track): $(mode_of_trac
 echo "time-frequency maps side by side: $out/compare.png"
 echo "(here EMD leaves orders 2 and 4, an octave apart, in one IMF, whose instantaneous frequency"
 echo " swings about the stronger; the STFT resolves both: see the two maps)"
+echo "the whole study of the paper (Table 2 to Fig. 23, report.md): make study, or sift study OUTDIR"
