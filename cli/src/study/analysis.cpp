@@ -110,27 +110,40 @@ std::vector<double> strongest_peaks(std::span<const double> freqs, std::span<con
   return out;
 }
 
-plot::Line envelope_line(std::span<const double> t, std::span<const double> y,
-                         std::size_t columns) {
-  plot::Line l;
+Envelope envelope(std::span<const double> t, std::span<const double> y, std::size_t columns) {
+  Envelope e;
   const std::size_t n = std::min(t.size(), y.size());
-  if (n <= 2 * columns) {
-    l.x.assign(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(n));
-    l.y.assign(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n));
-    return l;
-  }
+  columns = std::min(columns, n);
   for (std::size_t c = 0; c < columns; ++c) {
     const std::size_t a = c * n / columns, b = (c + 1) * n / columns;
     const auto [lo, hi] = std::minmax_element(y.begin() + static_cast<std::ptrdiff_t>(a),
                                               y.begin() + static_cast<std::ptrdiff_t>(b));
-    const double tm = 0.5 * (t[a] + t[b - 1]);
-    // Alternate the order so that the polyline zig-zags through each column's range.
-    l.x.push_back(tm);
-    l.x.push_back(tm);
-    l.y.push_back(c % 2 == 0 ? *lo : *hi);
-    l.y.push_back(c % 2 == 0 ? *hi : *lo);
+    e.t.push_back(0.5 * (t[a] + t[b - 1]));
+    e.lo.push_back(*lo);
+    e.hi.push_back(*hi);
   }
-  l.width = 1.0;
+  return e;
+}
+
+plot::Line envelope_line(const Envelope& e) {
+  plot::Line l{.width = 1.0};
+  for (std::size_t c = 0; c < e.t.size(); ++c) {
+    // Alternate the order so that the polyline zig-zags through each column's range.
+    l.x.push_back(e.t[c]);
+    l.x.push_back(e.t[c]);
+    l.y.push_back(c % 2 == 0 ? e.lo[c] : e.hi[c]);
+    l.y.push_back(c % 2 == 0 ? e.hi[c] : e.lo[c]);
+  }
+  return l;
+}
+
+plot::Line envelope_line(std::span<const double> t, std::span<const double> y,
+                         std::size_t columns) {
+  const std::size_t n = std::min(t.size(), y.size());
+  if (n > 2 * columns) return envelope_line(envelope(t, y, columns));
+  plot::Line l;
+  l.x.assign(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(n));
+  l.y.assign(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n));
   return l;
 }
 

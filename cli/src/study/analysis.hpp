@@ -53,8 +53,16 @@ struct Grid {
                                                   std::span<const double> values, double lo,
                                                   double hi, std::size_t k);
 
-/// A long trace as a polyline through the minimum and maximum of each of `columns` slices, so
-/// that a 300 000-sample signal draws as its envelope rather than as aliased samples.
+/// A long trace reduced to the minimum and maximum of each of `columns` slices (centre times
+/// in t), so that a 300 000-sample signal draws as its envelope rather than as aliased samples.
+struct Envelope {
+  std::vector<double> t, lo, hi;
+};
+[[nodiscard]] Envelope envelope(std::span<const double> t, std::span<const double> y,
+                                std::size_t columns = 1500);
+/// The envelope as one polyline zig-zagging through each column's range.
+[[nodiscard]] plot::Line envelope_line(const Envelope& e);
+/// envelope_line(envelope(t, y, columns)); short traces are drawn sample by sample.
 [[nodiscard]] plot::Line envelope_line(std::span<const double> t, std::span<const double> y,
                                        std::size_t columns = 1500);
 
