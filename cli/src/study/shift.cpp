@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "sift/sim/dct.hpp"
@@ -157,15 +158,36 @@ void shift_stage(Context& c) {
   rep.table({"method", "track's most frequent value (Hz)", "two strongest marginal peaks (Hz)",
              "track 10th–90th percentile (Hz)"},
             rows);
-  rep.paragraph(
-      "Read the table this way: the STFT resolves both orders, its track sits on order 2 (the "
-      "stronger, amplitude 1.8 against 0.7) and its spectrum peaks at both. Plain EMD puts "
-      "orders 2 and 4 (an octave apart, amplitude ratio 0.39) largely into one IMF, whose "
-      "instantaneous frequency swings about the stronger tone: the marginal spectrum still "
-      "peaks near the orders, but the track wanders (Rilling and Flandrin's limit: two tones "
-      "an octave apart with this amplitude ratio lie at the edge of what EMD separates). "
-      "Whether the paper's \"32 Hz and 64 Hz\" is reproduced is decided by the numbers above, "
-      "not assumed.");
+  // The two-tone explanation, from the STFT's own spectrum: amplitude ratio r of order 4 to
+  // order 2 in the response, and the instantaneous frequency of one IMF holding both, which
+  // swings between f2 - (f4 - f2) r/(1 - r) and f2 + (f4 - f2) r/(1 + r), dwelling at the top.
+  const TimeFrequency& st = maps.front();
+  const auto power_at = [&](double f) {
+    std::size_t b = 0;
+    for (std::size_t i = 0; i < st.freqs.size(); ++i)
+      if (std::abs(st.freqs[i] - f) < std::abs(st.freqs[b] - f)) b = i;
+    double best = 0.0;
+    for (std::size_t i = b > 0 ? b - 1 : 0; i <= std::min(b + 1, st.freqs.size() - 1); ++i)
+      best = std::max(best, st.marginal[i]);
+    return best;
+  };
+  const double ratio = std::sqrt(power_at(f4) / power_at(f2));
+  const double top = f2 + (f4 - f2) * ratio / (1.0 + ratio);
+  const double bottom = ratio < 1.0 ? f2 - (f4 - f2) * ratio / (1.0 - ratio)
+                                    : std::numeric_limits<double>::quiet_NaN();
+  c.results()["response_amplitude_ratio_order4_to_order2"] = ratio;
+  c.results()["mixed_imf_if_top_hz"] = top;
+  rep.paragraph(fmt::format(
+      "Read the table this way: the STFT resolves both orders; its track sits on order 2 and its "
+      "spectrum peaks at both. In this response order 4 has {:.2f} times the amplitude of order "
+      "2 (from the STFT), so the two are an octave apart with very unequal amplitudes, where EMD "
+      "does not separate them (Rilling and Flandrin 2008): they share an IMF whose instantaneous "
+      "frequency swings between {:.1f} Hz and {:.1f} Hz and dwells near the top, where its "
+      "amplitude is largest. The HHT tracks above sit at {:.1f} Hz (EMD), against the {:.1f} Hz "
+      "that the two-tone formula predicts; adding noise (EEMD, ICEEMDAN) does not split the "
+      "pair. So the paper's \"32 Hz and 64 Hz\" is what the STFT shows; the HHT shows a "
+      "dominant frequency biased upwards from order 2 and order 4 only as a weak second peak.",
+      ratio, bottom, top, track_mode(maps[1].track_f, 0.5), top));
   rep.figure("fig12_shift23_hht_stft.png", "Fig. 12: STFT and Hilbert spectra of the 2 -> 3 shift");
   c.progress(1.0);
 }

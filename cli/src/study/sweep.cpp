@@ -269,8 +269,9 @@ void sweep_stage(Context& c) {
       "which resonance (Fig. 15) lifts which order. The printed sin(n·θ̇(t)·t) has the phase "
       "derivative n·(θ̇ + t·θ̈): the term t·θ̈ grows with the absolute time, so each later gear "
       "of the sequence is pushed higher, and the segments climb with the gear as Table 4's do. "
-      "On top of that, plain EMD leaves orders 2 and 4 (an octave apart, amplitude ratio 0.39) "
-      "in one IMF whose instantaneous frequency lingers near the top of its swing, so the "
+      "On top of that, plain EMD leaves orders 2 and 4 (an octave apart, very unequal in "
+      "amplitude) in one IMF whose instantaneous frequency lingers near the top of its swing, so "
+      "the "
       "HHT's track sits above the order-2 line (the same bias as the 2 -> 3 shift's "
       "37 Hz against 31.8 Hz).");
   rep.paragraph(
