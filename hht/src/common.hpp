@@ -20,6 +20,15 @@ void check_finite(std::span<const double> x, std::string_view fn);
                                      std::size_t k, const std::vector<double>& residual,
                                      std::vector<ImfStats> stats, DecompositionStop stop);
 
+/// The same with the IMFs (n x k) and the residue moved in, without copies.
+[[nodiscard]] Decomposition assemble(std::span<const double> x, Eigen::MatrixXd&& imfs,
+                                     Eigen::VectorXd&& residual, std::vector<ImfStats> stats,
+                                     DecompositionStop stop);
+
+/// Fills the per-IMF energy shares, the orthogonality index and the reconstruction error of
+/// d against the input x, in one O(K n) pass.
+void diagnose(std::span<const double> x, Decomposition& d);
+
 /// Population standard deviation (divides by n); 0 for n == 0.
 [[nodiscard]] double population_std(const double* x, std::size_t n) noexcept;
 

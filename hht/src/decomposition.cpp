@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -77,34 +78,97 @@ double population_std(const double* x, std::size_t n) noexcept {
   return std::sqrt(s / static_cast<double>(n));
 }
 
+namespace {
+
+// Pairwise sums in two lanes (even and odd samples), the same on every path.
+struct Lanes {
+  double a = 0.0, b = 0.0;
+  [[nodiscard]] double sum() const noexcept { return a + b; }
+};
+
+}  // namespace
+
+// The diagnostics in one blocked pass over the components, O(K n): with s the sum of all
+// components at a sample and q the sum of their squares, sum_{j != k} c_j c_k = s^2 - q there,
+// so the orthogonality index needs no Gram matrix. (Its absolute rounding error is about
+// 2 (K + 2) eps, ~5e-15 for K = 20: the per-sample cancellation is relative to s^2 + q.)
+void diagnose(std::span<const double> x, Decomposition& d) {
+  const std::size_t n = x.size();
+  const auto kk = static_cast<std::size_t>(d.imfs.cols());
+  constexpr std::size_t kBlock = 256;
+  double s[kBlock], q[kBlock];
+  std::vector<Lanes> energy(kk + 1);
+  Lanes cross, err2, ex;
+  for (std::size_t b0 = 0; b0 < n; b0 += kBlock) {
+    const std::size_t len = std::min(n, b0 + kBlock) - b0;
+    std::fill(s, s + len, 0.0);
+    std::fill(q, q + len, 0.0);
+    for (std::size_t k = 0; k <= kk; ++k) {
+      const double* c =
+          (k < kk ? d.imfs.col(static_cast<Eigen::Index>(k)).data() : d.residual.data()) + b0;
+      Lanes e = energy[k];
+      std::size_t r = 0;
+      for (; r + 2 <= len; r += 2) {
+        const double c0 = c[r], c1 = c[r + 1];
+        const double t0 = c0 * c0, t1 = c1 * c1;
+        s[r] += c0;
+        s[r + 1] += c1;
+        q[r] += t0;
+        q[r + 1] += t1;
+        e.a += t0;
+        e.b += t1;
+      }
+      if (r < len) {
+        const double t0 = c[r] * c[r];
+        s[r] += c[r];
+        q[r] += t0;
+        e.a += t0;
+      }
+      energy[k] = e;
+    }
+    const double* xb = x.data() + b0;
+    for (std::size_t r = 0; r < len; ++r) {
+      const double dx = xb[r] - s[r];
+      const double c2 = s[r] * s[r] - q[r], e2 = dx * dx, x2 = xb[r] * xb[r];
+      double& ca = r % 2 == 0 ? cross.a : cross.b;
+      double& ea = r % 2 == 0 ? err2.a : err2.b;
+      double& xa = r % 2 == 0 ? ex.a : ex.b;
+      ca += c2;
+      ea += e2;
+      xa += x2;
+    }
+  }
+  double total = 0.0;
+  for (const Lanes& e : energy) total += e.sum();
+  for (std::size_t k = 0; k < kk; ++k) {
+    d.stats[k].energy_share = total > 0.0 ? energy[k].sum() / total : 0.0;
+  }
+  const double exs = ex.sum();
+  d.orthogonality_index = exs > 0.0 ? cross.sum() / exs : 0.0;
+  const double err = std::sqrt(err2.sum());
+  d.reconstruction_error = exs > 0.0 ? err / std::sqrt(exs) : err;
+}
+
+Decomposition assemble(std::span<const double> x, Eigen::MatrixXd&& imfs,
+                       Eigen::VectorXd&& residual, std::vector<ImfStats> stats,
+                       DecompositionStop stop) {
+  Decomposition d;
+  d.imfs = std::move(imfs);
+  d.residual = std::move(residual);
+  d.stats = std::move(stats);
+  d.stop = stop;
+  diagnose(x, d);
+  return d;
+}
+
 Decomposition assemble(std::span<const double> x, const std::vector<double>& imfs, std::size_t k,
                        const std::vector<double>& residual, std::vector<ImfStats> stats,
                        DecompositionStop stop) {
   const auto n = static_cast<Eigen::Index>(x.size());
   const auto kk = static_cast<Eigen::Index>(k);
-  Decomposition d;
-  d.imfs = Eigen::Map<const Eigen::MatrixXd>(imfs.data(), n, kk);
-  d.residual = Eigen::Map<const Eigen::VectorXd>(residual.data(), n);
-  d.stats = std::move(stats);
-  d.stop = stop;
-  // Gram matrix of [imfs, residual]: energies on the diagonal, cross terms off it.
-  Eigen::MatrixXd all(n, kk + 1);
-  all.leftCols(kk) = d.imfs;
-  all.col(kk) = d.residual;
-  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(kk + 1, kk + 1);
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(all.transpose());
-  gram = gram.selfadjointView<Eigen::Lower>();
-  const double total = gram.trace();
-  const Eigen::Map<const Eigen::VectorXd> xv(x.data(), n);
-  const double ex = xv.squaredNorm();
-  for (Eigen::Index j = 0; j < kk; ++j) {
-    ImfStats& s = d.stats[static_cast<std::size_t>(j)];
-    s.energy_share = total > 0.0 ? gram(j, j) / total : 0.0;
-  }
-  d.orthogonality_index = ex > 0.0 ? (gram.sum() - total) / ex : 0.0;
-  const double err = (xv - all.rowwise().sum()).norm();
-  d.reconstruction_error = ex > 0.0 ? err / std::sqrt(ex) : err;
-  return d;
+  return assemble(x, Eigen::MatrixXd(Eigen::Map<const Eigen::MatrixXd>(imfs.data(), n, kk)),
+                  Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(residual.data(), n)),
+                  std::move(stats), stop);
 }
 
 }  // namespace detail

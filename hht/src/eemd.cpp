@@ -83,7 +83,8 @@ Decomposition eemd(std::span<const double> x, const EnsembleOptions& opts) {
         } else {
           std::copy(x.begin(), x.end(), m.y.begin());
         }
-        m.why = detail::decompose(m.y.data(), n, kcap, opts.emd, m.ws, m.imfs, m.residual.data(),
+        detail::VectorSink sink(m.imfs, n);
+        m.why = detail::decompose(m.y.data(), n, kcap, opts.emd, m.ws, sink, m.residual.data(),
                                   m.stats);
       },
       [&](std::size_t i, Member& m) {

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// Extrema search on raw buffers, the inner stage of sifting: one branch-free pass that finds
-// maxima, minima (plateaus at their middle) and zero crossings.
+// Extrema search on raw buffers, the inner stage of sifting: maxima, minima (plateaus at their
+// middle) and zero crossings. The common case (no two equal neighbours, no exact zero) runs on
+// bit masks, 64 samples per word; anything else falls back to a general scalar scan.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 namespace sift::hht::detail {
 
@@ -18,8 +20,7 @@ struct ExtremaCounts {
   }
 };
 
-/// Output arrays for find_extrema. Each must hold n / 2 + 2 entries: the search writes one
-/// slot past the last extremum it keeps.
+/// Output arrays for find_extrema. Each must hold n / 2 + 2 entries.
 struct ExtremaOut {
   double* max_t;
   double* max_v;
@@ -32,6 +33,32 @@ ExtremaCounts find_extrema(const double* x, std::size_t n, const ExtremaOut& out
 
 /// Counts only (no output arrays).
 ExtremaCounts count_extrema(const double* x, std::size_t n) noexcept;
+
+/// The general scalar scan (any input: plateaus, zeros), the reference the fast paths must
+/// reproduce exactly. `out` may be null (counts only).
+ExtremaCounts find_extrema_general(const double* x, std::size_t n, const ExtremaOut* out) noexcept;
+
+/// The extrema search of a signal that is being written front to back (the fused sifting
+/// pass): feed(x, avail) consumes whatever needs only x[0..avail), finish(x) the rest once all
+/// of x[0..n) is written. The result equals find_extrema(x, n, ...) exactly; when the signal
+/// has equal neighbours or exact zeros, finish() rescans it with find_extrema_general.
+class ExtremaScanner {
+ public:
+  /// `out` may be null (counts only); otherwise its arrays must hold n / 2 + 2 entries.
+  ExtremaScanner(std::size_t n, const ExtremaOut* out) noexcept : n_(n), out_(out) {}
+  void feed(const double* x, std::size_t avail) noexcept;
+  ExtremaCounts finish(const double* x) noexcept;
+
+ private:
+  std::size_t n_;
+  const ExtremaOut* out_;
+  std::size_t next_ = 0;      // first sample of the next 64-sample word
+  std::uint64_t prev_p_ = 0;  // bit 0: x[next - 1] -> x[next] rises (0 before the first word)
+  std::uint64_t prev_n_ = 0;  // bit 0: it falls
+  std::uint64_t prev_s_ = 0;  // bit 0: x[next - 1] < 0
+  bool special_ = false;      // a zero difference or an exact zero was seen
+  ExtremaCounts c_{};
+};
 
 /// Moves each strict extremum at an integer position to the vertex of the parabola through it
 /// and its neighbours; plateau middles are left alone.

@@ -1,29 +1,43 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Sifting (Huang et al. 1998): h <- h - (upper + lower) / 2 until a stopping rule holds.
-// Each sifting is two passes over the data and O(n) work:
-//   1. the extrema search (extrema.cpp), branch-free;
-//   2. one fused pass that evaluates both envelopes, subtracts their mean into the other
-//      ping-pong buffer and accumulates what the stopping rule needs. The pass walks the knots
-//      of both envelopes monotonically: the samples are cut where either envelope changes
-//      segment, and inside each piece the coefficients stay in registers.
-// Between the two passes the knots get their boundary extension and both splines are solved
-// (O(number of extrema)).
+// Each sifting is one pass over the data plus O(number of extrema) knot work:
+//   - before the pass, the extrema of h (found by the previous pass) get their boundary knots
+//     and both splines are solved;
+//   - the pass goes through the samples in blocks of Workspace::kBlock. For each block it
+//     evaluates each envelope segment by segment into a small buffer (the first sample of every
+//     segment is precomputed from its knot, so there is no per-sample search: a segment writes
+//     four samples at a time from its first sample, and the next segment overwrites whatever
+//     ran past its end), then writes h - (upper + lower) / 2 and accumulates what the stopping
+//     rule needs, and finally feeds the block just written to the extrema search of the next
+//     sifting (ExtremaScanner, bit masks 64 samples at a time) while it is still in L1.
+// The arithmetic per sample is exactly that of evaluating each envelope's cubic at the sample
+// (x - t_j, Horner from the highest coefficient) and subtracting the mean, so the result does
+// not depend on the blocking (tested against a sample-by-sample reference).
 #include "sift.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
+
+#include "simd.hpp"
 
 namespace sift::hht::detail {
 
-Workspace::Workspace(std::size_t len, const EmdOptions& opts) : n(len), h0(len), h1(len) {
+Workspace::Workspace(std::size_t len, const EmdOptions& opts) : n(len), h0(len) {
   const std::size_t room = boundary_room(opts.mirror_extrema);
-  upper.reserve(n, room);
-  lower.reserve(n, room);
+  for (int p = 0; p < 2; ++p) {
+    upper[p].reserve(n, room);
+    lower[p].reserve(n, room);
+  }
   const std::size_t knots = n / 2 + 2 + 2 * room + 3;
   upper_env.reserve(knots);
   lower_env.reserve(knots);
+  upper_start.resize(knots + 1);
+  lower_start.resize(knots + 1);
+  upper_block.resize(kBlock + 8);
+  lower_block.resize(kBlock + 8);
 }
 
 namespace {
@@ -37,23 +51,8 @@ struct PassOut {
   std::size_t over2 = 0;
 };
 
-// First sample index >= the start of segment j + 1 (n if j is the last segment).
-inline std::size_t segment_end(const PiecewiseCubic& p, std::size_t j, std::size_t n) noexcept {
-  if (j + 1 >= p.segments()) return n;
-  const double c = std::ceil(p.t()[j + 1]);
-  if (c <= 0.0) return 0;
-  if (c >= static_cast<double>(n)) return n;
-  return static_cast<std::size_t>(c);
-}
-
-inline void advance(const PiecewiseCubic& p, std::size_t& j, double x) noexcept {
-  const std::size_t segs = p.segments();
-  const double* t = p.t();
-  while (j + 1 < segs && t[j + 1] <= x) ++j;
-}
-
-// Per-sample work of the fused pass, shared by both evaluation strategies below (the same
-// expressions in the same order, so both give bitwise the same result).
+// Per-sample work of the pass for the rules that accumulate (kept scalar and in sample order,
+// so that the sums are those of a plain loop).
 template <PassKind kKind>
 inline void pass_sample(PassOut& o, double u, double l, double hv, double* out_i, double theta1,
                         double theta2) noexcept {
@@ -70,126 +69,204 @@ inline void pass_sample(PassOut& o, double u, double l, double hv, double* out_i
   }
 }
 
-// Knots k >= 1 of p with t[k] <= 0 (the segment of sample 0); `k` is left at the first other.
-inline std::size_t first_segment(const PiecewiseCubic& p, std::size_t& k) noexcept {
+// start[j] = first sample of segment j = ceil(t_j) for 1 <= j < segments, start[0] the lowest
+// value and start[segments] the highest, so that sample i is in the segment j with
+// start[j] <= i < start[j + 1]: the last knot t_j <= i, clamped to the end segments (for
+// integer i, t <= i exactly when ceil(t) <= i). Returns the segment of sample 0.
+std::size_t segment_starts(const PiecewiseCubic& p, std::ptrdiff_t* start) noexcept {
   const std::size_t segs = p.segments();
   const double* t = p.t();
-  k = 1;
-  while (k < segs && t[k] <= 0.0) ++k;
-  return k - 1;
-}
-
-// Adds to cnt[i - b0] the knots k >= 1 of p with ceil(t[k]) == i, for i in [b0, b1): the
-// knots from `k` on with t[k] <= b1 - 1 (all of them are > b0 - 1 >= -1 and, past the first
-// block, > 0; in the first block first_segment left only t > 0). Sample i is then in segment
-// (segment of b0 - 1) + cnt[0] + ... + cnt[i - b0], the same as advance() finds: for integer
-// i, t <= i exactly when ceil(t) <= i.
-inline void scatter_knots(const PiecewiseCubic& p, std::size_t& k, std::size_t b0, std::size_t b1,
-                          std::uint32_t* cnt) noexcept {
-  const std::size_t segs = p.segments();
-  const double* t = p.t();
-  const double lim = static_cast<double>(b1 - 1);
-  for (; k < segs && t[k] <= lim; ++k) {
-    const double tk = t[k];  // in (0, b1 - 1]
-    const auto tr = static_cast<std::size_t>(tk);
-    const std::size_t ceil_k = tr + static_cast<std::size_t>(static_cast<double>(tr) < tk);
-    ++cnt[ceil_k - b0];
+  start[0] = std::numeric_limits<std::ptrdiff_t>::min();
+  for (std::size_t j = 1; j < segs; ++j) {
+    const double tj = t[j];  // |tj| < 2 n: mirrored knots stay within one length of the ends
+    auto c = static_cast<std::ptrdiff_t>(tj);
+    c += static_cast<std::ptrdiff_t>(static_cast<double>(c) < tj);
+    start[j] = c;
   }
+  start[segs] = std::numeric_limits<std::ptrdiff_t>::max();
+  std::size_t j0 = 0;
+  while (start[j0 + 1] <= 0) ++j0;
+  return j0;
 }
 
-// The fused pass for envelopes with short segments (noise-like IMFs, a few samples per
-// segment), where subtract_mean's piece loop mispredicts at nearly every piece end. The
-// samples go in blocks; each block first histograms the knot crossings, then walks the samples
-// with segment indices from a running sum of the histogram and loads the coefficients per
-// sample: no data-dependent branch.
-template <PassKind kKind>
-PassOut subtract_mean_dense(const PiecewiseCubic& up, const PiecewiseCubic& lo, const double* h,
-                            double* out, std::size_t n, double theta1, double theta2) noexcept {
-  constexpr std::size_t kBlock = 1024;
-  std::uint32_t cu[kBlock], cl[kBlock];
-  PassOut o;
-  std::size_t ku = 0, kl = 0;
-  std::size_t ju = first_segment(up, ku), jl = first_segment(lo, kl);
-  const double *ut = up.t(), *ua = up.a(), *ub = up.b(), *uc = up.c(), *ud = up.d();
-  const double *lt = lo.t(), *la = lo.a(), *lb = lo.b(), *lc = lo.c(), *ld = lo.d();
-  for (std::size_t b0 = 0; b0 < n; b0 += kBlock) {
-    const std::size_t b1 = std::min(n, b0 + kBlock);
-    const std::size_t len = b1 - b0;
-    std::fill(cu, cu + len, 0U);
-    std::fill(cl, cl + len, 0U);
-    scatter_knots(up, ku, b0, b1, cu);
-    scatter_knots(lo, kl, b0, b1, cl);
-    for (std::size_t r = 0; r < len; ++r) {
-      ju += cu[r];
-      jl += cl[r];
-      const std::size_t i = b0 + r;
-      const double x = static_cast<double>(i);
-      const double su = x - ut[ju];
-      const double sl = x - lt[jl];
-      const double u = ua[ju] + su * (ub[ju] + su * (uc[ju] + su * ud[ju]));
-      const double l = la[jl] + sl * (lb[jl] + sl * (lc[jl] + sl * ld[jl]));
-      pass_sample<kKind>(o, u, l, h[i], out + i, theta1, theta2);
-    }
-  }
-  return o;
-}
-
-template <PassKind kKind>
-PassOut subtract_mean_sparse(const PiecewiseCubic& up, const PiecewiseCubic& lo, const double* h,
-                             double* out, std::size_t n, double theta1, double theta2) noexcept {
-  PassOut o;
-  std::size_t ju = 0, jl = 0;
-  advance(up, ju, 0.0);
-  advance(lo, jl, 0.0);
-  std::size_t i = 0;
-  while (i < n) {
-    const std::size_t end = std::min(segment_end(up, ju, n), segment_end(lo, jl, n));
-    const double ut = up.t()[ju], ua = up.a()[ju], ub = up.b()[ju], uc = up.c()[ju],
-                 ud = up.d()[ju];
-    const double lt = lo.t()[jl], la = lo.a()[jl], lb = lo.b()[jl], lc = lo.c()[jl],
-                 ld = lo.d()[jl];
+// Envelope p at samples [b0, b1) into buf[0 .. b1 - b0) (buf has 3 entries of slack past
+// that). `j` is the segment of sample b0 on entry and that of sample b1 on return (or a segment
+// before it that ends at b1, which the next call steps over).
+void eval_block_base(const PiecewiseCubic& p, const std::ptrdiff_t* start, std::size_t& j,
+                     std::ptrdiff_t b0, std::ptrdiff_t b1, double* buf) noexcept {
+  const double *pt = p.t(), *pa = p.a(), *pb = p.b(), *pc = p.c(), *pd = p.d();
+  std::ptrdiff_t i = b0;
+  for (;;) {
+    const std::ptrdiff_t end = start[j + 1];
+    const std::ptrdiff_t lim = std::min(end, b1);
+    double* o = buf + (i - b0);
+#if defined(__SSE2__)
+    const __m128d t = _mm_set1_pd(pt[j]), a = _mm_set1_pd(pa[j]), b = _mm_set1_pd(pb[j]),
+                  c = _mm_set1_pd(pc[j]), d = _mm_set1_pd(pd[j]);
+    const __m128d two = _mm_set1_pd(2.0), four = _mm_set1_pd(4.0);
+    __m128d x = _mm_add_pd(_mm_set1_pd(static_cast<double>(i)), _mm_set_pd(1.0, 0.0));
+    do {
+      const __m128d s0 = _mm_sub_pd(x, t);
+      const __m128d s1 = _mm_sub_pd(_mm_add_pd(x, two), t);
+      const __m128d y0 = _mm_add_pd(
+          a, _mm_mul_pd(s0, _mm_add_pd(b, _mm_mul_pd(s0, _mm_add_pd(c, _mm_mul_pd(s0, d))))));
+      const __m128d y1 = _mm_add_pd(
+          a, _mm_mul_pd(s1, _mm_add_pd(b, _mm_mul_pd(s1, _mm_add_pd(c, _mm_mul_pd(s1, d))))));
+      _mm_storeu_pd(o, y0);
+      _mm_storeu_pd(o + 2, y1);
+      x = _mm_add_pd(x, four);
+      o += 4;
+      i += 4;
+    } while (i < lim);
+#else
+    const double t = pt[j], a = pa[j], b = pb[j], c = pc[j], d = pd[j];
     double x = static_cast<double>(i);
-    for (; i < end; ++i, x += 1.0) {
-      const double su = x - ut;
-      const double sl = x - lt;
-      const double u = ua + su * (ub + su * (uc + su * ud));
-      const double l = la + sl * (lb + sl * (lc + sl * ld));
-      pass_sample<kKind>(o, u, l, h[i], out + i, theta1, theta2);
-    }
-    advance(up, ju, x);
-    advance(lo, jl, x);
+    do {
+      for (int r = 0; r < 4; ++r) {
+        const double s = (x + static_cast<double>(r)) - t;
+        o[r] = a + s * (b + s * (c + s * d));
+      }
+      x += 4.0;
+      o += 4;
+      i += 4;
+    } while (i < lim);
+#endif
+    if (end > b1) return;  // segment j goes on into the next block
+    i = end;
+    ++j;
+    if (i >= b1) return;
   }
-  return o;
 }
 
-// Both strategies give the same bits; the dense one wins once the segments average under
-// about kDenseSamples samples.
-template <PassKind kKind>
-PassOut subtract_mean(const PiecewiseCubic& up, const PiecewiseCubic& lo, const double* h,
-                      double* out, std::size_t n, double theta1, double theta2) noexcept {
-  constexpr std::size_t kDenseSamples = 8;
-  if (kDenseSamples * (up.segments() + lo.segments()) >= 2 * n) {
-    return subtract_mean_dense<kKind>(up, lo, h, out, n, theta1, theta2);
+// out[i] = h[i] - (u[i] + l[i]) / 2 over one block (u, l indexed from the block start).
+void combine_plain_base(const double* u, const double* l, const double* h, double* out,
+                        std::size_t len) noexcept {
+  std::size_t r = 0;
+#if defined(__SSE2__)
+  const __m128d half = _mm_set1_pd(0.5);
+  for (; r + 2 <= len; r += 2) {
+    const __m128d mean = _mm_mul_pd(half, _mm_add_pd(_mm_loadu_pd(u + r), _mm_loadu_pd(l + r)));
+    _mm_storeu_pd(out + r, _mm_sub_pd(_mm_loadu_pd(h + r), mean));
   }
-  return subtract_mean_sparse<kKind>(up, lo, h, out, n, theta1, theta2);
+#endif
+  for (; r < len; ++r) out[r] = h[r] - 0.5 * (u[r] + l[r]);
+}
+
+#if SIFT_HHT_X86_DISPATCH
+// The same two kernels on 4-wide AVX2 vectors, for CPUs that have them. Only IEEE additions,
+// subtractions and multiplications (no FMA), in the same order: the bits are those of the
+// SSE2 and scalar versions.
+__attribute__((target("avx2"))) void eval_block_avx2(const PiecewiseCubic& p,
+                                                     const std::ptrdiff_t* start, std::size_t& j,
+                                                     std::ptrdiff_t b0, std::ptrdiff_t b1,
+                                                     double* buf) noexcept {
+  const double *pt = p.t(), *pa = p.a(), *pb = p.b(), *pc = p.c(), *pd = p.d();
+  const __m256d four = _mm256_set1_pd(4.0);
+  const __m256d ramp = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
+  std::ptrdiff_t i = b0;
+  for (;;) {
+    const std::ptrdiff_t end = start[j + 1];
+    const std::ptrdiff_t lim = std::min(end, b1);
+    double* o = buf + (i - b0);
+    const __m256d t = _mm256_broadcast_sd(pt + j), a = _mm256_broadcast_sd(pa + j),
+                  b = _mm256_broadcast_sd(pb + j), c = _mm256_broadcast_sd(pc + j),
+                  d = _mm256_broadcast_sd(pd + j);
+    __m256d x = _mm256_add_pd(_mm256_set1_pd(static_cast<double>(i)), ramp);
+    do {
+      const __m256d s = _mm256_sub_pd(x, t);
+      const __m256d y = _mm256_add_pd(
+          a, _mm256_mul_pd(
+                 s, _mm256_add_pd(b, _mm256_mul_pd(s, _mm256_add_pd(c, _mm256_mul_pd(s, d))))));
+      _mm256_storeu_pd(o, y);
+      x = _mm256_add_pd(x, four);
+      o += 4;
+      i += 4;
+    } while (i < lim);
+    if (end > b1) return;
+    i = end;
+    ++j;
+    if (i >= b1) return;
+  }
+}
+
+__attribute__((target("avx2"))) void combine_plain_avx2(const double* u, const double* l,
+                                                        const double* h, double* out,
+                                                        std::size_t len) noexcept {
+  const __m256d half = _mm256_set1_pd(0.5);
+  std::size_t r = 0;
+  for (; r + 4 <= len; r += 4) {
+    const __m256d mean =
+        _mm256_mul_pd(half, _mm256_add_pd(_mm256_loadu_pd(u + r), _mm256_loadu_pd(l + r)));
+    _mm256_storeu_pd(out + r, _mm256_sub_pd(_mm256_loadu_pd(h + r), mean));
+  }
+  for (; r < len; ++r) out[r] = h[r] - 0.5 * (u[r] + l[r]);
+}
+#endif
+
+using EvalBlockFn = void (*)(const PiecewiseCubic&, const std::ptrdiff_t*, std::size_t&,
+                             std::ptrdiff_t, std::ptrdiff_t, double*) noexcept;
+using CombineFn = void (*)(const double*, const double*, const double*, double*,
+                           std::size_t) noexcept;
+
+struct Kernels {
+  EvalBlockFn eval = &eval_block_base;
+  CombineFn combine = &combine_plain_base;
+};
+
+Kernels kernels() noexcept {
+#if SIFT_HHT_X86_DISPATCH
+  if (avx2_enabled()) return {&eval_block_avx2, &combine_plain_avx2};
+#endif
+  return {};
+}
+
+// The fused pass: envelopes of ws (built from pair ws.cur), h -> out, and the extrema of out
+// into pair 1 - ws.cur. Returns the rule's sums; `counts` receives the extrema counts of out.
+template <PassKind kKind>
+PassOut fused_pass(const double* h, double* out, Workspace& ws, double theta1, double theta2,
+                   ExtremaCounts& counts) noexcept {
+  const std::size_t n = ws.n;
+  KnotBuffer& nu = ws.upper[ws.cur ^ 1U];
+  KnotBuffer& nl = ws.lower[ws.cur ^ 1U];
+  const ExtremaOut eo{nu.interior_t(), nu.interior_v(), nl.interior_t(), nl.interior_v()};
+  ExtremaScanner scanner(n, &eo);
+  const Kernels kern = kernels();
+  std::size_t ju = segment_starts(ws.upper_env, ws.upper_start.data());
+  std::size_t jl = segment_starts(ws.lower_env, ws.lower_start.data());
+  double* ub = ws.upper_block.data();
+  double* lb = ws.lower_block.data();
+  PassOut o;
+  for (std::size_t b0 = 0; b0 < n; b0 += Workspace::kBlock) {
+    const std::size_t b1 = std::min(n, b0 + Workspace::kBlock);
+    const std::size_t len = b1 - b0;
+    kern.eval(ws.upper_env, ws.upper_start.data(), ju, static_cast<std::ptrdiff_t>(b0),
+              static_cast<std::ptrdiff_t>(b1), ub);
+    kern.eval(ws.lower_env, ws.lower_start.data(), jl, static_cast<std::ptrdiff_t>(b0),
+              static_cast<std::ptrdiff_t>(b1), lb);
+    if constexpr (kKind == PassKind::plain) {
+      kern.combine(ub, lb, h + b0, out + b0, len);
+    } else {
+      for (std::size_t r = 0; r < len; ++r) {
+        pass_sample<kKind>(o, ub[r], lb[r], h[b0 + r], out + b0 + r, theta1, theta2);
+      }
+    }
+    scanner.feed(out, b1);
+  }
+  counts = scanner.finish(out);
+  return o;
 }
 
 void build_envelopes(const double* h, Workspace& ws, const ExtremaCounts& c,
                      const EmdOptions& opts) {
+  KnotBuffer& up = ws.upper[ws.cur];
+  KnotBuffer& lo = ws.lower[ws.cur];
   if (opts.parabolic_extrema) {
-    refine_parabolic(h, ws.n, ws.upper.interior_t(), ws.upper.interior_v(), c.maxima);
-    refine_parabolic(h, ws.n, ws.lower.interior_t(), ws.lower.interior_v(), c.minima);
+    refine_parabolic(h, ws.n, up.interior_t(), up.interior_v(), c.maxima);
+    refine_parabolic(h, ws.n, lo.interior_t(), lo.interior_v(), c.minima);
   }
-  add_boundary(h, ws.n, opts.boundary, opts.mirror_extrema, ws.upper, c.maxima, ws.lower, c.minima);
-  PiecewiseCubic::build_pair(opts.spline, ws.upper_env, ws.upper.knots_t(), ws.upper.knots_v(),
-                             ws.upper.count, ws.lower_env, ws.lower.knots_t(), ws.lower.knots_v(),
-                             ws.lower.count);
-}
-
-ExtremaCounts scan(const double* h, Workspace& ws) noexcept {
-  return find_extrema(
-      h, ws.n,
-      {ws.upper.interior_t(), ws.upper.interior_v(), ws.lower.interior_t(), ws.lower.interior_v()});
+  add_boundary(h, ws.n, opts.boundary, opts.mirror_extrema, up, c.maxima, lo, c.minima);
+  PiecewiseCubic::build_pair(opts.spline, ws.upper_env, up.knots_t(), up.knots_v(), up.count,
+                             ws.lower_env, lo.knots_t(), lo.knots_v(), lo.count);
 }
 
 inline std::size_t count_gap(const ExtremaCounts& c) noexcept {
@@ -199,20 +276,38 @@ inline std::size_t count_gap(const ExtremaCounts& c) noexcept {
 
 }  // namespace
 
-SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOptions& opts) {
+ExtremaCounts scan_into(const double* x, Workspace& ws) noexcept {
+  KnotBuffer& up = ws.upper[ws.cur];
+  KnotBuffer& lo = ws.lower[ws.cur];
+  return find_extrema(x, ws.n,
+                      {up.interior_t(), up.interior_v(), lo.interior_t(), lo.interior_v()});
+}
+
+ExtremaCounts sift_once(const double* h, double* out, Workspace& ws, const ExtremaCounts& c,
+                        const EmdOptions& opts) {
+  build_envelopes(h, ws, c, opts);
+  ExtremaCounts next;
+  fused_pass<PassKind::plain>(h, out, ws, 0.0, 0.0, next);
+  return next;
+}
+
+SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOptions& opts,
+                    const ExtremaCounts* known) {
   const std::size_t n = ws.n;
   const SiftingOptions& so = opts.sifting;
   SiftResult res;
-  ExtremaCounts c = scan(r, ws);
+  ExtremaCounts c = known != nullptr ? *known : scan_into(r, ws);
   if (!c.siftable()) return res;
   res.extracted = true;
 
+  // Ping-pong between the output and ws.h0; under the fixed rule the last sifting lands in
+  // the output, which saves the final copy.
   const double* cur = r;
-  double* bufs[2] = {ws.h0.data(), ws.h1.data()};
+  const bool odd = so.rule != StopRule::fixed || so.fixed_siftings % 2 == 1;
+  double* bufs[2] = {odd ? imf : ws.h0.data(), odd ? ws.h0.data() : imf};
   int which = 0;
   unsigned k = 0;
   unsigned s_run = 0;
-  bool counts_valid = true;  // c describes cur
   SiftStop why = SiftStop::max_siftings;
   for (;;) {
     if (!c.siftable()) {
@@ -229,10 +324,10 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
     build_envelopes(cur, ws, c, opts);
     double* next = bufs[which];
     bool stop_after = false;
+    ExtremaCounts cn;
     switch (so.rule) {
       case StopRule::cauchy_sd: {
-        const PassOut p =
-            subtract_mean<PassKind::sd>(ws.upper_env, ws.lower_env, cur, next, n, 0.0, 0.0);
+        const PassOut p = fused_pass<PassKind::sd>(cur, next, ws, 0.0, 0.0, cn);
         const double sd = p.h2 > 0.0 ? p.mean2 / p.h2 : 0.0;
         if (sd < so.sd_threshold) {
           why = SiftStop::cauchy_sd;
@@ -241,8 +336,7 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
         break;
       }
       case StopRule::rilling: {
-        const PassOut p = subtract_mean<PassKind::rilling>(ws.upper_env, ws.lower_env, cur, next, n,
-                                                           so.theta1, so.theta2);
+        const PassOut p = fused_pass<PassKind::rilling>(cur, next, ws, so.theta1, so.theta2, cn);
         if (static_cast<double>(p.over1) <= so.alpha * static_cast<double>(n) && p.over2 == 0) {
           why = SiftStop::rilling;  // emd.m keeps the signal whose mean passed the test
         }
@@ -250,14 +344,15 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
       }
       case StopRule::fixed:
       case StopRule::s_number:
-        subtract_mean<PassKind::plain>(ws.upper_env, ws.lower_env, cur, next, n, 0.0, 0.0);
+        fused_pass<PassKind::plain>(cur, next, ws, 0.0, 0.0, cn);
         break;
     }
-    if (why == SiftStop::rilling) break;
+    if (why == SiftStop::rilling) break;  // cur and c stay
     cur = next;
+    c = cn;
+    ws.cur ^= 1U;
     which ^= 1;
     ++k;
-    counts_valid = false;
     if (stop_after) break;
     if (so.rule == StopRule::fixed && k >= so.fixed_siftings) {
       why = SiftStop::fixed;
@@ -267,11 +362,8 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
       why = SiftStop::max_siftings;
       break;
     }
-    c = scan(cur, ws);
-    counts_valid = true;
   }
-  std::copy(cur, cur + n, imf);
-  if (!counts_valid) c = count_extrema(imf, n);
+  if (cur != imf) std::copy(cur, cur + n, imf);
   res.stats.siftings = k;
   res.stats.stop = why;
   res.stats.converged = why != SiftStop::max_siftings;
@@ -310,26 +402,47 @@ bool residue_ends(const double* r, std::size_t n, const EmdOptions& opts, double
   return false;
 }
 
+namespace {
+
+// r -= imf, with the extrema of the new r found in the same pass (into pair ws.cur).
+ExtremaCounts subtract_and_scan(double* r, const double* imf, Workspace& ws) noexcept {
+  const std::size_t n = ws.n;
+  KnotBuffer& up = ws.upper[ws.cur];
+  KnotBuffer& lo = ws.lower[ws.cur];
+  const ExtremaOut eo{up.interior_t(), up.interior_v(), lo.interior_t(), lo.interior_v()};
+  ExtremaScanner scanner(n, &eo);
+  for (std::size_t b0 = 0; b0 < n; b0 += Workspace::kBlock) {
+    const std::size_t b1 = std::min(n, b0 + Workspace::kBlock);
+    for (std::size_t i = b0; i < b1; ++i) r[i] -= imf[i];
+    scanner.feed(r, b1);
+  }
+  return scanner.finish(r);
+}
+
+}  // namespace
+
 DecompositionStop decompose(const double* x, std::size_t n, std::size_t cap, const EmdOptions& opts,
-                            Workspace& ws, std::vector<double>& imfs, double* residual,
+                            Workspace& ws, ImfSink& imfs, double* residual,
                             std::vector<ImfStats>& stats) {
   std::copy(x, x + n, residual);
-  imfs.clear();
   stats.clear();
   if (n <= 3) return DecompositionStop::too_few_samples;
   const double ex = opts.max_energy_ratio_db > 0.0 ? sum_squares(x, n) : 0.0;
+  ExtremaCounts next_counts;
+  const ExtremaCounts* known = nullptr;  // extrema of the residue, if already found
   for (std::size_t k = 0;; ++k) {
     if (k >= cap) return DecompositionStop::max_imfs;
     DecompositionStop why{};
     if (k > 0 && residue_ends(residual, n, opts, ex, why)) return why;
-    imfs.resize((k + 1) * n);
-    double* imf = imfs.data() + k * n;
-    const SiftResult s = sift_imf(residual, imf, ws, opts);
-    if (!s.extracted) {
-      imfs.resize(k * n);
-      return DecompositionStop::few_extrema;
+    double* imf = imfs.column(k);
+    const SiftResult s = sift_imf(residual, imf, ws, opts, known);
+    if (!s.extracted) return DecompositionStop::few_extrema;
+    if (k + 1 < cap) {
+      next_counts = subtract_and_scan(residual, imf, ws);
+      known = &next_counts;
+    } else {
+      for (std::size_t i = 0; i < n; ++i) residual[i] -= imf[i];
     }
-    for (std::size_t i = 0; i < n; ++i) residual[i] -= imf[i];
     stats.push_back(s.stats);
   }
 }

@@ -15,6 +15,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace sift::hht::detail {
 
 void PiecewiseCubic::reserve(std::size_t capacity) {
@@ -73,6 +77,20 @@ void PiecewiseCubic::build_parabola() {
 
 namespace {
 
+// delta[j] = (v[j + 1] - v[j]) / (t[j + 1] - t[j]) for j < m - 1: the secant slopes, apart
+// from the solve's dependency chain so that their divisions go two at a time.
+void secants(const double* t, const double* v, std::size_t m, double* delta) noexcept {
+  std::size_t j = 0;
+#if defined(__SSE2__)
+  for (; j + 2 < m; j += 2) {
+    const __m128d h = _mm_sub_pd(_mm_loadu_pd(t + j + 1), _mm_loadu_pd(t + j));
+    const __m128d dv = _mm_sub_pd(_mm_loadu_pd(v + j + 1), _mm_loadu_pd(v + j));
+    _mm_storeu_pd(delta + j, _mm_div_pd(dv, h));
+  }
+#endif
+  for (; j + 1 < m; ++j) delta[j] = (v[j + 1] - v[j]) / (t[j + 1] - t[j]);
+}
+
 // The cubic spline solve in stages, so that two independent solves (the upper and the lower
 // envelope) can run interleaved: each stage of the Thomas algorithm is a chain of dependent
 // divisions, and two chains side by side hide each other's latency. The arithmetic of each
@@ -90,17 +108,16 @@ struct CubicSolve {
   CubicSolve(const double* tt, const double* vv, std::size_t mm, bool nak, double* b, double* c,
              double* d) noexcept
       : t(tt), v(vv), m(mm), not_a_knot(nak), diag(c), rhs(d), delta(b) {
+    secants(t, v, m, delta);
     h_prev = t[1] - t[0];
-    delta_prev = (v[1] - v[0]) / h_prev;
-    delta[0] = delta_prev;
+    delta_prev = delta[0];
   }
 
   // Row j (1 <= j <= m - 2) of the forward elimination, fused with its assembly.
   // Row j: sub h_{j-1}, diag 2 (h_{j-1} + h_j), sup h_j.
   void forward(std::size_t j) noexcept {
     const double h = t[j + 1] - t[j];
-    const double dl = (v[j + 1] - v[j]) / h;
-    delta[j] = dl;
+    const double dl = delta[j];
     double sub = h_prev;
     double dg = 2.0 * (h_prev + h);
     double sup = h;
@@ -161,8 +178,25 @@ struct CubicSolve {
     double* b = delta;
     double* c = diag;
     double* d = rhs;
-    double mj = rhs[0];
-    for (std::size_t j = 0; j + 1 < m; ++j) {
+    std::size_t j = 0;
+#if defined(__SSE2__)
+    // Two segments at a time (the divisions dominate; divpd does two for the price of one).
+    // M_j, M_{j+1}, M_{j+2} are loaded before d_j, d_{j+1} overwrite M_j, M_{j+1}.
+    const __m128d two = _mm_set1_pd(2.0), six = _mm_set1_pd(6.0), half = _mm_set1_pd(0.5);
+    for (; j + 2 < m; j += 2) {
+      const __m128d h = _mm_sub_pd(_mm_loadu_pd(t + j + 1), _mm_loadu_pd(t + j));
+      const __m128d mj = _mm_loadu_pd(rhs + j), m1 = _mm_loadu_pd(rhs + j + 1);
+      const __m128d dl = _mm_loadu_pd(delta + j);
+      const __m128d bj =
+          _mm_sub_pd(dl, _mm_div_pd(_mm_mul_pd(h, _mm_add_pd(_mm_mul_pd(two, mj), m1)), six));
+      const __m128d dj = _mm_div_pd(_mm_sub_pd(m1, mj), _mm_mul_pd(six, h));
+      _mm_storeu_pd(b + j, bj);
+      _mm_storeu_pd(c + j, _mm_mul_pd(half, mj));
+      _mm_storeu_pd(d + j, dj);
+    }
+#endif
+    double mj = rhs[j];
+    for (; j + 1 < m; ++j) {
       const double h = t[j + 1] - t[j];
       const double m1 = rhs[j + 1];
       b[j] = delta[j] - h * (2.0 * mj + m1) / 6.0;
