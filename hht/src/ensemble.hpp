@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The parallel skeleton shared by EEMD, CEEMDAN and ICEEMDAN: members are computed on any
-// number of OpenMP threads, each with its own workspace, and reduced strictly in member order
-// (an `ordered` region), so the floating-point sums, hence the results, are bitwise the same
-// for 1, 2 or N threads. Exceptions are caught in the workers and rethrown on the caller.
+// number of OpenMP threads, each in its own state, and reduced strictly in member order on the
+// calling thread, so the floating-point sums, hence the results, are bitwise the same for 1, 2
+// or N threads. Exceptions are caught in the workers and rethrown on the caller.
 #pragma once
 
 #include <omp.h>
@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <exception>
 #include <optional>
+#include <vector>
 
 #include "sift/hht/decomposition.hpp"
 #include "sift/hht/options.hpp"
@@ -24,48 +25,40 @@ inline int resolve_threads(std::size_t threads) noexcept {
 }
 
 /// For each member i in [0, count): work(i, state) in parallel, then reduce(i, state) in
-/// increasing i, one at a time. Each thread makes its state once with make().
+/// increasing i, one at a time, on the calling thread. Members run in chunks of a few per
+/// thread, each member in its own state (made once per slot with make()); a chunk's members are
+/// handed to whichever thread is free (dynamic schedule), then reduced in order. work(i, .)
+/// must not depend on what a state held before, so the result is the same for any thread
+/// count; unlike an `ordered` loop, no thread waits for a slower one member by member, which
+/// matters on a loaded machine (two threads were slower than one there).
 template <class State, class Make, class Work, class Reduce>
 void ordered_ensemble(std::size_t count, std::size_t threads, Make make, Work work, Reduce reduce) {
+  if (count == 0) return;
+  const int nthreads = resolve_threads(threads);
+  const std::size_t slots =
+      std::min<std::size_t>(count, 3 * static_cast<std::size_t>(nthreads > 0 ? nthreads : 1));
+  std::vector<std::optional<State>> state(slots);
+  for (auto& s : state) s.emplace(make());
   std::exception_ptr error;
   std::atomic<bool> failed{false};
-  auto record = [&] {
+  for (std::size_t start = 0; start < count && !failed.load(); start += slots) {
+    const std::size_t end = std::min(count, start + slots);
+    const auto span = static_cast<std::int64_t>(end - start);
+#pragma omp parallel for num_threads(nthreads) schedule(dynamic, 1)
+    for (std::int64_t j = 0; j < span; ++j) {
+      if (failed.load()) continue;
+      try {
+        work(start + static_cast<std::size_t>(j), *state[static_cast<std::size_t>(j)]);
+      } catch (...) {
 #pragma omp critical(sift_hht_ensemble_error)
-    {
-      if (!error) error = std::current_exception();
-    }
-    failed.store(true);
-  };
-  const auto total = static_cast<std::int64_t>(count);
-#pragma omp parallel num_threads(resolve_threads(threads))
-  {
-    std::optional<State> state;
-    try {
-      state.emplace(make());
-    } catch (...) {
-      record();
-    }
-#pragma omp for ordered schedule(static, 1)
-    for (std::int64_t i = 0; i < total; ++i) {
-      const auto m = static_cast<std::size_t>(i);
-      if (state && !failed.load()) {
-        try {
-          work(m, *state);
-        } catch (...) {
-          record();
+        {
+          if (!error) error = std::current_exception();
         }
-      }
-#pragma omp ordered
-      {
-        if (state && !failed.load()) {
-          try {
-            reduce(m, *state);
-          } catch (...) {
-            record();
-          }
-        }
+        failed.store(true);
       }
     }
+    if (failed.load()) break;
+    for (std::size_t i = start; i < end; ++i) reduce(i, *state[i - start]);
   }
   if (error) std::rethrow_exception(error);
 }

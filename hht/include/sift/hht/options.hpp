@@ -74,7 +74,7 @@ struct EmdOptions {
 };
 
 /// Called after each ensemble member has been reduced: `done` of `total` members-stages.
-/// Called from worker threads, one call at a time, with `done` increasing.
+/// Called on the calling thread (members are reduced there, in order), with `done` increasing.
 using ProgressFn = std::function<void(std::size_t done, std::size_t total)>;
 
 /// Options of EEMD, CEEMDAN and ICEEMDAN.
