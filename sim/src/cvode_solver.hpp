@@ -34,6 +34,9 @@ struct IntegratorOptions {
   /// failures) for no gain in accuracy; see docs/performance.md.
   bool stability_limit_detection = false;
   std::size_t roots = 0;  ///< number of event functions (all fall-through-zero only)
+  /// Sift's own vector kernels and dense LU (partial pivoting, as SUNLinSol_Dense) in place of
+  /// SUNDIALS' serial ones, which Debian builds without optimisation; false = SUNDIALS' own.
+  bool fast_kernels = true;
 };
 
 enum class StepOutcome { step, root, stop, failure };
@@ -58,6 +61,9 @@ class CvodeIntegrator {
   [[nodiscard]] std::span<const int> roots_found() const noexcept;
   /// Counters accumulated over all resets.
   [[nodiscard]] SolverStats stats() const;
+  /// Size and order of the last internal step (diagnostics).
+  [[nodiscard]] double last_step() const;
+  [[nodiscard]] int last_order() const;
   [[nodiscard]] Status status() const noexcept;
   [[nodiscard]] const std::string& message() const noexcept;
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "check.hpp"
 
@@ -21,6 +22,30 @@ Eigen::MatrixXd null_space(const Eigen::MatrixXd& L) {
   Eigen::Index r = 0;
   while (r < L.rows() && es.eigenvalues()(r) < 1e-10 * top) ++r;
   return es.eigenvectors().leftCols(r);
+}
+
+/// F = −K0 x − C w as column axpys (K0 and C are symmetric: column j = row j), the length
+/// fixed at compile time for small networks: this runs at every RHS and every output row.
+template <int N>
+void linear_forces(const double* __restrict k0, const double* __restrict c0,
+                   const double* __restrict x, const double* __restrict w, double* __restrict f,
+                   Eigen::Index size) {
+  const Eigen::Index n = N > 0 ? N : size;
+  for (Eigen::Index i = 0; i < n; ++i) f[i] = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double xj = x[j];
+    const double wj = w[j];
+    const double* __restrict kj = k0 + j * n;
+    const double* __restrict cj = c0 + j * n;
+    for (Eigen::Index i = 0; i < n; ++i) f[i] -= kj[i] * xj + cj[i] * wj;
+  }
+}
+
+template <int... K>
+LinearForcesFn pick_linear_forces(Eigen::Index n, std::integer_sequence<int, K...> /*sizes*/) {
+  LinearForcesFn fn = &linear_forces<0>;
+  ((n == K + 1 ? (fn = &linear_forces<K + 1>, true) : false) || ...);
+  return fn;
 }
 
 }  // namespace
@@ -62,6 +87,8 @@ Model::Model(const Network& net, const Drive& drive, const SolverOptions& opts)
     v(static_cast<Eigen::Index>(b.dof)) += s.ratio_to * b.factor;
     v(static_cast<Eigen::Index>(a.dof)) -= s.ratio_from * a.factor;
     if (s.stiffness > 0.0 || s.damping > 0.0) L.noalias() += v * v.transpose();
+    shaft_terms_.push_back({b.dof, a.dof, v(static_cast<Eigen::Index>(b.dof)),
+                            a.dof == b.dof ? 0.0 : v(static_cast<Eigen::Index>(a.dof))});
     shaft_v_.push_back(std::move(v));
   }
   for (const auto& c : net.clutches) {
@@ -87,6 +114,10 @@ Model::Model(const Network& net, const Drive& drive, const SolverOptions& opts)
   T_ = Eigen::VectorXd::Zero(nc);
   Jx_ = Eigen::MatrixXd::Zero(n, n);
   Jw_ = Eigen::MatrixXd::Zero(n, n);
+  linear_forces_ = pick_linear_forces(n, std::make_integer_sequence<int, 16>{});
+  integer_orders_ = std::all_of(
+      drive.torque.harmonics.begin(), drive.torque.harmonics.end(),
+      [](const Harmonic& h) { return h.order == std::floor(h.order) && h.order <= 16.0; });
   rebase_useful_ = drive.speed.mode == SpeedMode::state ||
                    drive.road_mode != RoadLoadMode::balance || !clutch_.empty();
 }
@@ -141,17 +172,14 @@ void Model::update_modes() {
 }
 
 void Model::forces(double t, const double* x, const double* w) {
-  const auto n = static_cast<Eigen::Index>(n_);
-  const Eigen::Map<const Eigen::VectorXd> X(x, n);
-  const Eigen::Map<const Eigen::VectorXd> W(w, n);
-  F_.noalias() = -K0_ * X;
-  F_.noalias() -= C_ * W;
+  double* F = F_.data();
+  linear_forces_(K0_.data(), C_.data(), x, w, F, static_cast<Eigen::Index>(n_));
   const double rpm_now = engine_rpm(t, w);
   for (const auto& a : abs_) {
     const double k = a.absorber->stiffness_at(rpm_now);
     const double s = k * (x[a.dof] - a.factor * x[a.base]);
-    F_(a.dof) -= s;
-    F_(a.base) += a.factor * s;
+    F[a.dof] -= s;
+    F[a.base] += a.factor * s;
   }
   // Engine torque, Eq. 13.
   const auto& tq = drive_.torque;
@@ -165,9 +193,9 @@ void Model::forces(double t, const double* x, const double* w) {
     } else {
       arg = (state ? fe_ * w[ne_] : drive_.speed.omega(t)) * t;
     }
-    for (const auto& h : tq.harmonics) te += h.amplitude * tq.mean * std::sin(h.order * arg);
+    te += harmonic_sum(arg);
   }
-  F_(ne_) += fe_ * te;
+  F[ne_] += fe_ * te;
   // Road load, Eq. 14 or balancing.
   if (nw_ >= 0) {
     double tv = 0.0;
@@ -177,11 +205,41 @@ void Model::forces(double t, const double* x, const double* w) {
       const double rw = fw_ * rho_(nw_);
       if (rw != 0.0) tv = (tq.mean * fe_ * rho_(ne_) - rho_mass_ * reference_alpha(t)) / rw;
     }
-    F_(nw_) -= fw_ * tv;
+    F[nw_] -= fw_ * tv;
   }
   for (std::size_t c = 0; c < clutch_.size(); ++c) {
     if (stuck_[c] == 0) F_.noalias() -= (sign_[c] * net_.clutches[c].capacity(t)) * clutch_[c];
   }
+}
+
+double Model::harmonic_sum(double arg) const noexcept {
+  const auto& tq = drive_.torque;
+  double sum = 0.0;
+  if (integer_orders_) {
+    // sin(n·arg) for whole orders from one sin/cos pair: e^{i n arg} = (e^{i arg})^n.
+    const double s1 = std::sin(arg);
+    const double c1 = std::cos(arg);
+    double sn = 0.0;
+    double cn = 1.0;
+    int at = 0;
+    for (const auto& h : tq.harmonics) {
+      const int order = static_cast<int>(h.order);
+      if (order < at) {
+        sn = 0.0;
+        cn = 1.0;
+        at = 0;
+      }
+      for (; at < order; ++at) {
+        const double s = sn * c1 + cn * s1;
+        cn = cn * c1 - sn * s1;
+        sn = s;
+      }
+      sum += h.amplitude * tq.mean * sn;
+    }
+    return sum;
+  }
+  for (const auto& h : tq.harmonics) sum += h.amplitude * tq.mean * std::sin(h.order * arg);
+  return sum;
 }
 
 void Model::free_accel(double t, const double* x, const double* w) {
@@ -400,9 +458,10 @@ void Model::rebase(double t, std::span<double> y) {
 }
 
 void Model::twists(std::span<const double> y, Eigen::Ref<Eigen::VectorXd> out) const {
-  const Eigen::Map<const Eigen::VectorXd> X(y.data(), static_cast<Eigen::Index>(n_));
-  for (std::size_t s = 0; s < shaft_v_.size(); ++s) {
-    out(static_cast<Eigen::Index>(s)) = shaft_v_[s].dot(X);  // ρ and o add no twist
+  // ρ and o add no twist. Each twist vector has (at most) two entries.
+  for (std::size_t s = 0; s < shaft_terms_.size(); ++s) {
+    const ShaftTerms& a = shaft_terms_[s];
+    out(static_cast<Eigen::Index>(s)) = a.c_to * y[a.to] + a.c_from * y[a.from];
   }
 }
 

@@ -25,6 +25,9 @@
 
 namespace sift::sim::detail {
 
+using LinearForcesFn = void (*)(const double* k0, const double* c0, const double* x,
+                                const double* w, double* f, Eigen::Index n);
+
 class Model {
  public:
   Model(const Network& net, const Drive& drive, const SolverOptions& opts);
@@ -74,6 +77,8 @@ class Model {
   void update_modes();
   void forces(double t, const double* x, const double* w);
   void free_accel(double t, const double* x, const double* w);
+  /// Σ amplitude·T_E0·sin(order·arg) over the engine harmonics.
+  [[nodiscard]] double harmonic_sum(double arg) const noexcept;
   [[nodiscard]] double reference_omega(double t) const noexcept;
   [[nodiscard]] double reference_angle(double t) const noexcept;
   [[nodiscard]] double reference_alpha(double t) const noexcept;
@@ -92,7 +97,14 @@ class Model {
   std::vector<AbsorberLink> abs_;
   std::vector<Eigen::VectorXd> clutch_;  // b_c: slip = b_cᵀ ω
   std::vector<Eigen::VectorXd> shaft_v_;
-  Eigen::MatrixXd null_;  // basis of rigid motions (n × r)
+  struct ShaftTerms {
+    std::size_t to, from;  // DOFs: twist = c_to·x[to] + c_from·x[from]
+    double c_to, c_from;
+  };
+  std::vector<ShaftTerms> shaft_terms_;
+  bool integer_orders_ = false;             // every harmonic order a whole number <= 16
+  LinearForcesFn linear_forces_ = nullptr;  // F = −K0 x − C w, sized for this network
+  Eigen::MatrixXd null_;                    // basis of rigid motions (n × r)
   // discrete state
   std::vector<char> stuck_;
   std::vector<double> sign_;

@@ -5,7 +5,13 @@
 #include "sift/sim/simulate.hpp"
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <string>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "check.hpp"
 #include "cvode_solver.hpp"
@@ -55,6 +61,25 @@ class System final : public detail::OdeSystem {
 
 constexpr double kRebaseInterval = 1.0;  // s
 
+/// Asks for transparent huge pages on a large, not yet touched result matrix. A 30 s sweep at
+/// 10 kHz fills 67 MB of results; in 4 kB pages their first-touch faults were a fifth of the run
+/// time. A hint only: nothing changes if the kernel declines.
+void advise_huge_pages(Eigen::MatrixXd& m) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20U;
+  const auto begin = reinterpret_cast<std::uintptr_t>(m.data());
+  const std::uintptr_t end = begin + static_cast<std::uintptr_t>(m.size()) * sizeof(double);
+  const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1);
+  const std::uintptr_t last = end & ~(huge - 1);
+  if (last > first) {
+    // NOLINTNEXTLINE(performance-no-int-to-ptr): madvise takes the address as a pointer
+    (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  }
+#else
+  (void)m;
+#endif
+}
+
 }  // namespace
 
 SimResult simulate(const Network& net, const Drive& drive, const SolverOptions& opts,
@@ -87,6 +112,7 @@ SimResult simulate(const Network& net, const Drive& drive, const SolverOptions& 
   r.twist.resize(rows, nsh);
   r.clutch_torque.resize(rows, nci);
   r.clutch_slip.resize(rows, nci);
+  for (Eigen::MatrixXd* m : {&r.theta, &r.omega, &r.accel, &r.twist}) advise_huge_pages(*m);
 
   std::vector<double> y(2 * n), yk(2 * n);
   model.initial_state(t0, initial, y);

@@ -183,6 +183,64 @@ TEST(SimulateTest, TwoToThreeShiftLocksUpWithBoundedTorque) {
   EXPECT_NEAR(ratio, p.gear(3).i1, 0.005 * ratio);
 }
 
+TEST(SimulateTest, OnComingClutchLocksOnceWhenItsFillCapacityHoldsTheDrive) {
+  // At a fill pressure whose capacity (452 N·m) exceeds the peak torque the clutch has to pass
+  // (engine pulsation plus the lock-up shock), a 2 -> 3 shift is exactly two events: the
+  // off-going clutch releases, the on-coming one locks and stays locked.
+  dct::Parameters p;
+  p.clutch.pressure_fill = 3.0e5;
+  const Network net = dct::shift_network(p, 2, 3, 0.5);
+  const Drive d = dct::drive(p, 100.0 * 30.0 / std::numbers::pi);
+  const SolverOptions o{.t_end = 3.0, .output_rate = 2000.0};
+  const SimResult r = simulate(net, d, o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_EQ(r.events.size(), 2U);
+  EXPECT_EQ(r.events[0].clutch, "clutch_even");
+  EXPECT_FALSE(r.events[0].locked);
+  EXPECT_EQ(r.events[1].clutch, "clutch_odd");
+  EXPECT_TRUE(r.events[1].locked);
+  const auto lock = static_cast<Eigen::Index>(std::ceil(r.events[1].time * o.output_rate));
+  EXPECT_LT(r.clutch_slip.col(0).tail(r.clutch_slip.rows() - lock).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(SimulateTest, StickSlipAtFillPressureIsPhysicalNotNumerical) {
+  // With the default fill pressure the on-coming clutch (capacity 226 N·m) cannot hold the
+  // lock-up shock and the firing pulses (100 N·m mean, 180 and 70 N·m harmonics): it sticks
+  // and slips a dozen times before holding. The sequence is the model's, not the solver's:
+  // the same events at the same times whatever the Baumgarte rate and the tolerances.
+  const dct::Parameters p;
+  const Network net = dct::shift_network(p, 2, 3, 0.5);
+  const Drive d = dct::drive(p, 100.0 * 30.0 / std::numbers::pi);
+  const auto run = [&](double beta, double rtol) {
+    const SolverOptions o{.t_end = 2.0,
+                          .output_rate = 2000.0,
+                          .rtol = rtol,
+                          .atol = rtol * 1e-2,
+                          .stick_stabilisation = beta};
+    SimResult r = simulate(net, d, o);
+    EXPECT_TRUE(r.ok()) << r.message;
+    return r;
+  };
+  const SimResult a = run(200.0, 1e-8);
+  const SimResult b = run(20.0, 1e-9);
+  const SimResult c = run(2000.0, 1e-7);
+  ASSERT_GT(a.events.size(), 4U);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  ASSERT_EQ(a.events.size(), c.events.size());
+  for (std::size_t k = 0; k < a.events.size(); ++k) {
+    EXPECT_EQ(a.events[k].clutch, b.events[k].clutch) << k;
+    EXPECT_EQ(a.events[k].locked, b.events[k].locked) << k;
+    EXPECT_NEAR(a.events[k].time, b.events[k].time, 1e-4) << k;
+    EXPECT_NEAR(a.events[k].time, c.events[k].time, 1e-4) << k;
+  }
+  // It ends locked, and every re-slip happens at the capacity.
+  EXPECT_EQ(a.events.back().clutch, "clutch_odd");
+  EXPECT_TRUE(a.events.back().locked);
+  const double cap_fill = p.clutch.friction_coefficient * p.clutch.pressure_fill * p.clutch.area *
+                          p.clutch.mean_radius * p.clutch.surfaces;
+  EXPECT_LE(a.clutch_torque.col(0).head(2000).cwiseAbs().maxCoeff(), cap_fill * (1.0 + 1e-6));
+}
+
 TEST(SimulateTest, ContractViolationsNameTheField) {
   const Network net = three_mass(0.0);
   EXPECT_THAT([&] { (void)simulate(net, free_drive("A"), {.t_end = -1.0}); },

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <memory>
 
 #include "core/command.hpp"
@@ -36,14 +37,18 @@ void run(const Args& a, const sift::cli::Globals& g) {
     throw sift::cli::InputError(e.what());
   }
   double best = 1e300;
+  double best_cpu = 1e300;  // process CPU time: less disturbed than wall time on a busy machine
   sim::SimResult r;
   for (int k = 0; k < a.repeat; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     r = sim::simulate(s.network, s.drive, s.options);
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!r.ok()) throw sift::cli::ComputeError("bench sim: the solver failed: " + r.message);
     best = std::min(best, wall);
+    best_cpu = std::min(best_cpu, cpu);
   }
   const double per_s = 1.0 / a.duration;
   const nlohmann::json record = {{"scenario", "sweep gear 2, 1500->4500 rpm, absorber J2 modified"},
@@ -53,6 +58,7 @@ void run(const Args& a, const sift::cli::Globals& g) {
                                  {"rtol", s.options.rtol},
                                  {"atol", s.options.atol},
                                  {"wall_s", best},
+                                 {"cpu_s", best_cpu},
                                  {"realtime_factor", a.duration / best},
                                  {"steps_per_sim_s", static_cast<double>(r.stats.steps) * per_s},
                                  {"rhs_per_sim_s", static_cast<double>(r.stats.rhs_evals) * per_s},
@@ -62,9 +68,11 @@ void run(const Args& a, const sift::cli::Globals& g) {
   if (!g.quiet || a.json.empty()) {
     fmt::print(
         "sweep {:g} s at {:g} Hz output (rtol {:g}, atol {:g}): wall {:.3f} s, {:.1f}x real "
-        "time\n  per simulated second: {:.0f} steps, {:.0f} RHS, {:.1f} Jacobians\n",
-        a.duration, a.fs, s.options.rtol, s.options.atol, best, a.duration / best,
-        static_cast<double>(r.stats.steps) * per_s, static_cast<double>(r.stats.rhs_evals) * per_s,
+        "time (cpu {:.3f} s, {:.1f}x)\n  per simulated second: {:.0f} steps, {:.0f} RHS, {:.1f} "
+        "Jacobians\n",
+        a.duration, a.fs, s.options.rtol, s.options.atol, best, a.duration / best, best_cpu,
+        a.duration / best_cpu, static_cast<double>(r.stats.steps) * per_s,
+        static_cast<double>(r.stats.rhs_evals) * per_s,
         static_cast<double>(r.stats.jac_evals) * per_s);
   }
   if (a.json == "-") {

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The integrator adapter's own vector kernels and dense LU (cvode_solver.cpp, used because
+// Debian's SUNDIALS is built without optimisation) against SUNDIALS' serial vector and
+// SUNLinSol_Dense: a forced, damped spring chain integrated both ways agrees to the tolerance,
+// on the compile-time-sized path (2n = 14) and on the general one (2n = 40).
+#include "../../sim/src/cvode_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <span>
+#include <vector>
+
+namespace sift::sim::detail {
+namespace {
+
+/// m q̈ = −K q − c q̇ + f(t) on a chain of n equal masses fixed at one end; y = [q; q̇].
+class Chain final : public OdeSystem {
+ public:
+  explicit Chain(std::size_t n) : n_(n) {}
+  void rhs(double t, std::span<const double> y, std::span<double> ydot) override {
+    for (std::size_t i = 0; i < n_; ++i) {
+      double f = -k_ * (2.0 * y[i] - (i > 0 ? y[i - 1] : 0.0) - (i + 1 < n_ ? y[i + 1] : 0.0));
+      if (i + 1 == n_) f += k_ * y[i];  // free end: one spring only
+      f -= c_ * y[n_ + i];
+      if (i == 0) f += std::sin(40.0 * t);
+      ydot[i] = y[n_ + i];
+      ydot[n_ + i] = f / m_;
+    }
+  }
+  void jacobian(double /*t*/, std::span<const double> /*y*/, std::span<double> jac) override {
+    const std::size_t s = 2 * n_;
+    std::fill(jac.begin(), jac.end(), 0.0);
+    const auto at = [&](std::size_t r, std::size_t c) -> double& { return jac[c * s + r]; };
+    for (std::size_t i = 0; i < n_; ++i) {
+      at(i, n_ + i) = 1.0;
+      at(n_ + i, i) = -(i + 1 == n_ ? 1.0 : 2.0) * k_ / m_;
+      if (i > 0) at(n_ + i, i - 1) = k_ / m_;
+      if (i + 1 < n_) at(n_ + i, i + 1) = k_ / m_;
+      at(n_ + i, n_ + i) = -c_ / m_;
+    }
+  }
+  void roots(double /*t*/, std::span<const double> /*y*/, std::span<double> /*g*/) override {}
+
+ private:
+  std::size_t n_;
+  double m_ = 0.5, k_ = 2.0e4, c_ = 2.0;
+};
+
+std::vector<double> run(std::size_t n, bool fast, SolverStats& stats) {
+  Chain sys(n);
+  CvodeIntegrator cv(sys, 2 * n, {.rtol = 1e-10, .atol = 1e-12, .fast_kernels = fast});
+  std::vector<double> y0(2 * n, 0.0);
+  y0[n - 1] = 1e-3;
+  cv.reset(0.0, y0);
+  while (cv.step(0.5) == StepOutcome::step) {
+  }
+  EXPECT_NEAR(cv.time(), 0.5, 1e-12);
+  std::vector<double> y(2 * n);
+  const auto s = cv.state();
+  std::copy(s.begin(), s.end(), y.begin());
+  stats = cv.stats();
+  return y;
+}
+
+void expect_agree(std::size_t n) {
+  SolverStats fast_stats, own_stats;
+  const std::vector<double> fast = run(n, true, fast_stats);
+  const std::vector<double> own = run(n, false, own_stats);
+  double scale = 0.0;
+  for (double v : own) scale = std::max(scale, std::abs(v));
+  ASSERT_GT(scale, 1e-6);
+  for (std::size_t i = 0; i < fast.size(); ++i) EXPECT_NEAR(fast[i], own[i], 1e-7 * scale) << i;
+  // Same algorithm: the step sequences differ only through rounding.
+  EXPECT_NEAR(static_cast<double>(fast_stats.steps), static_cast<double>(own_stats.steps),
+              0.02 * static_cast<double>(own_stats.steps));
+}
+
+TEST(CvodeSolverTest, FastKernelsAgreeWithSundialsOwnOnFixedSizePath) { expect_agree(7); }
+
+TEST(CvodeSolverTest, FastKernelsAgreeWithSundialsOwnOnGeneralPath) { expect_agree(20); }
+
+}  // namespace
+}  // namespace sift::sim::detail
