@@ -156,6 +156,10 @@ TEST(StudyCli, UnknownStageAndMissingParentAreUsageErrors) {
   r = run_sift({"study", d / "missing/out", "--quick"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  // A folder where nothing can be created (even by root): a usage error, not a crash.
+  r = run_sift({"study", "/proc/sift-study-test", "--quick", "--only", "campbell"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot create"), std::string::npos) << r.err;
   r = run_sift({"study", "--list"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("absorber"), std::string::npos);

@@ -181,7 +181,11 @@ void run_study(const fs::path& outdir_in, const Options& opts, const std::vector
   }
 
   const fs::path work = temporary_sibling(outdir);
-  fs::create_directory(work);
+  std::error_code made;
+  fs::create_directory(work, made);
+  if (made)
+    throw InputError(fmt::format("{}: cannot create a folder beside it ({}): {}",
+                                 outdir_in.string(), work.filename().string(), made.message()));
   try {
     Context ctx(work, opts);
     double total_weight = 0.0;
