@@ -1,6 +1,6 @@
 # Sift — the two commands of the README's Quick start, and a few more.
 #   make demo   install missing Debian packages, build Release, run the flagship demo
-#   make study  the paper's whole study into build/study (sift study; about 2 minutes)
+#   make study  the paper's whole study into build/study (sift study; under a minute)
 #   make test   install, build Release, run the whole test suite through ctest
 #   make asan   the test suite under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make format / format-check, make fuzz, make bench, make clean
