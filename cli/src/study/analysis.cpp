@@ -77,6 +77,12 @@ TimeFrequency hht_analysis(std::span<const double> x, const Grid& g, const EmdAr
   return r;
 }
 
+std::vector<double> channel(const sim::Channels& ch, const std::string& name) {
+  for (std::size_t i = 0; i < ch.names.size(); ++i)
+    if (ch.names[i] == name) return ch.columns[i];
+  throw std::logic_error("study: the simulation has no channel " + name);
+}
+
 double track_mode(std::span<const double> f, double resolution) {
   std::map<long, std::size_t> count;
   for (const double v : f) {

@@ -12,6 +12,7 @@
 #include "core/emd_options.hpp"
 #include "plot/figure.hpp"
 #include "sift/fft/stft.hpp"
+#include "sift/sim/simulate.hpp"
 
 namespace sift::cli::study {
 
@@ -41,6 +42,9 @@ struct Grid {
 /// spectrum on the STFT's bin width and hop, and its dominant track (no continuity penalty).
 [[nodiscard]] TimeFrequency hht_analysis(std::span<const double> x, const Grid& g,
                                          const EmdArgs& emd, const std::string& label);
+
+/// A simulated channel by name (the names of sim::channels); std::logic_error if absent.
+[[nodiscard]] std::vector<double> channel(const sim::Channels& ch, const std::string& name);
 
 /// The most frequent value of the finite entries, in bins of `resolution` Hz (the value the
 /// track sits on longest); NaN if none.

@@ -17,12 +17,6 @@ namespace sift::cli::study {
 
 namespace {
 
-std::vector<double> column(const sim::Channels& ch, const std::string& name) {
-  for (std::size_t i = 0; i < ch.names.size(); ++i)
-    if (ch.names[i] == name) return ch.columns[i];
-  throw std::logic_error("shift stage: no channel " + name);
-}
-
 std::string freqs_text(const std::vector<double>& f) {
   std::vector<std::string> s;
   for (const double v : f) s.push_back(fmt::format("{:.1f}", v));
@@ -44,10 +38,10 @@ void shift_stage(Context& c) {
     throw ComputeError(fmt::format("study shift: the 1 -> 6 sequence failed at {:.4g} s: {}",
                                    r.t.empty() ? 0.0 : r.t.back(), r.message));
   const sim::Channels ch = sim::channels(r);
-  const std::vector<double> t = column(ch, "time_s");
-  const std::vector<double> a = column(ch, "accel_J2-accel_J1");
+  const std::vector<double> t = channel(ch, "time_s");
+  const std::vector<double> a = channel(ch, "accel_J2-accel_J1");
   c.csv("fig11_sequence.csv",
-        {.names = {"time_s", "accel_J2-accel_J1", "rpm"}, .columns = {t, a, column(ch, "rpm")}},
+        {.names = {"time_s", "accel_J2-accel_J1", "rpm"}, .columns = {t, a, channel(ch, "rpm")}},
         {{"fs_hz", fmt::format("{:g}", plan.fs)}, {"rpm", fmt::format("{:.2f}", plan.rpm)}});
   plot::Panel p11{.x = {.label = "time (s)"}, .y = {.label = "θ̈2 − θ̈1 (rad/s²)"}};
   p11.lines.push_back(envelope_line(t, a));

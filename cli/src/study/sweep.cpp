@@ -29,12 +29,6 @@ struct GearRun {
   TimeFrequency stft, hht;
 };
 
-std::vector<double> channel(const sim::Channels& ch, const std::string& name) {
-  for (std::size_t i = 0; i < ch.names.size(); ++i)
-    if (ch.names[i] == name) return ch.columns[i];
-  throw std::logic_error("sweep stage: no channel " + name);
-}
-
 /// The band a dominant track covers: its 5th to 95th percentile (robust to the few steps at
 /// the ends of a sweep where the analysis windows run off the data).
 std::pair<double, double> band(const std::vector<double>& f) {
