@@ -14,9 +14,11 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -121,6 +123,10 @@ CVec<N> cvec(N_Vector v) noexcept {
 
 template <int N>
 void fast_linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+  if (a == 1.0 && b == 1.0) {  // CVODE's prediction: 15 of these per step at order 5
+    vec<N>(z) = cvec<N>(x) + cvec<N>(y);
+    return;
+  }
   vec<N>(z) = a * cvec<N>(x) + b * cvec<N>(y);
 }
 template <int N>
@@ -299,6 +305,30 @@ bool install_fixed(sunindextype n, N_Vector_Ops o, std::integer_sequence<int, K.
 void use_fast_vector_ops(N_Vector v) {
   if (!install_fixed(length(v), v->ops, std::make_integer_sequence<int, kFixedMax / 2>{}))
     install_vector_ops<0>(v->ops);
+}
+
+// --- Dense output from the Nordsieck array -----------------------------------------------
+// CVodeGetDky(t, 0) returns y(t) = Σ_{j=0..q} s^j·zn[j], s = (t − tn)/h, computed as one
+// N_VLinearCombination over (zn[q], …, zn[0]) with the coefficients (s^q, …, s, 1), each s^j
+// a product of j factors s. Called once into a vector whose linear-combination operation
+// notes its arguments, it names CVODE's Nordsieck vectors (allocated once per integrator and
+// updated in place). Each output row after that is the same combination made here, bit for
+// bit, without GetDky's -O0 argument checks and coefficient loops (a tenth of a 10 kHz
+// sweep). dense() compares the two regularly and falls back to CVodeGetDky on any mismatch.
+constexpr int kMaxNordsieck = 6;  // BDF order <= 5
+
+struct NordsieckProbe {
+  std::array<N_Vector, kMaxNordsieck> zn{};  // zn[j], j = 0..count-1
+  int count = 0;
+};
+thread_local NordsieckProbe* t_probe = nullptr;
+
+int probing_linear_combination(int nv, sunrealtype* c, N_Vector* X, N_Vector z) {
+  if (t_probe != nullptr && nv >= 1 && nv <= kMaxNordsieck) {
+    for (int i = 0; i < nv; ++i) t_probe->zn[static_cast<std::size_t>(nv - 1 - i)] = X[i];
+    t_probe->count = nv;
+  }
+  return fast_linear_combination<0>(nv, c, X, z);
 }
 
 // Dense matrix operations CVODE's linear-solver interface uses (column-major M x N).
@@ -495,8 +525,17 @@ struct CvodeIntegrator::Impl {
   std::string message;
   Status status = Status::success;
   std::vector<int> found;
+  NordsieckProbe nordsieck;  // CVODE's zn[0..count-1], once named by a probed CVodeGetDky
+  bool nordsieck_on = false;
+  bool step_known = false;  // tn, h, q of the last step read (reset by every step)
+  double tn = 0.0, h = 0.0;
+  int q = 0;
+  long dense_calls = 0, dense_fallbacks = 0;
+  std::vector<double> reference;  // CVodeGetDky's answer for the periodic comparison
+  int (*combine)(int, sunrealtype*, N_Vector*, N_Vector) = nullptr;  // the sized kernel
   SolverStats past;  // counters of earlier runs (CVodeReInit resets CVODE's own)
   double t = 0.0;
+  double tstop = std::numeric_limits<double>::quiet_NaN();  // the stop time CVODE holds
   bool initialised = false;
 
   Impl(OdeSystem& s, std::size_t size, const IntegratorOptions& o) : sys(s), n(size), opts(o) {}
@@ -622,6 +661,15 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, std::size_t size, const Integra
                                : SUNLinSol_Dense(d.y.get(), d.A.get(), ctx));
   if (!d.A || !d.LS) throw std::runtime_error("sim: dense matrix/solver creation failed");
   d.check(CVodeSetLinearSolver(d.mem.get(), d.LS.get(), d.A.get()), "CVodeSetLinearSolver");
+  if (opts.lsetup_frequency > 0) {
+    d.check(CVodeSetLSetupFrequency(d.mem.get(), opts.lsetup_frequency), "CVodeSetLSetupFrequency");
+  }
+  d.nordsieck_on = opts.fast_kernels && opts.nordsieck_dense_output;
+  if (d.nordsieck_on) {
+    d.combine = d.dky->ops->nvlinearcombination;
+    d.dky->ops->nvlinearcombination = probing_linear_combination;
+    d.reference.resize(size);
+  }
   if (opts.analytic_jacobian) d.check(CVodeSetJacFn(d.mem.get(), &Impl::jac_cb), "CVodeSetJacFn");
   if (opts.roots > 0) {
     d.check(CVodeRootInit(d.mem.get(), static_cast<int>(opts.roots), &Impl::root_cb),
@@ -641,15 +689,20 @@ void CvodeIntegrator::reset(double t0, std::span<const double> y0) {
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(d.y.get()));
   d.accumulate();
   d.check(CVodeReInit(d.mem.get(), t0, d.y.get()), "CVodeReInit");
+  d.tstop = std::numeric_limits<double>::quiet_NaN();  // set it again after a restart
   d.t = t0;
   d.initialised = true;
 }
 
 StepOutcome CvodeIntegrator::step(double tstop) {
   auto& d = *impl_;
-  d.check(CVodeSetStopTime(d.mem.get(), tstop), "CVodeSetStopTime");
+  if (tstop != d.tstop) {  // CVODE keeps it until it is reached or reset
+    d.check(CVodeSetStopTime(d.mem.get(), tstop), "CVodeSetStopTime");
+    d.tstop = tstop;
+  }
   sunrealtype t = d.t;
   const int flag = CVode(d.mem.get(), tstop, d.y.get(), &t, CV_ONE_STEP);
+  d.step_known = false;
   if (d.error) {
     std::exception_ptr e = d.error;
     d.error = nullptr;
@@ -660,7 +713,10 @@ StepOutcome CvodeIntegrator::step(double tstop) {
     CVodeGetRootInfo(d.mem.get(), d.found.data());
     return StepOutcome::root;
   }
-  if (flag == CV_TSTOP_RETURN) return StepOutcome::stop;
+  if (flag == CV_TSTOP_RETURN) {
+    d.tstop = std::numeric_limits<double>::quiet_NaN();  // CVODE has cleared it
+    return StepOutcome::stop;
+  }
   if (flag >= 0) return StepOutcome::step;
   d.status = status_of(flag);
   d.message = flag_name(flag) + " at t = " + std::to_string(t) +
@@ -676,10 +732,59 @@ std::span<const double> CvodeIntegrator::state() const noexcept {
 
 void CvodeIntegrator::dense(double t, int k, std::span<double> out) {
   auto& d = *impl_;
-  d.check(CVodeGetDky(d.mem.get(), t, k, d.dky.get()), "CVodeGetDky");
   const double* p = N_VGetArrayPointer(d.dky.get());
+  const auto get_dky = [&] {
+    NordsieckProbe* const saved = t_probe;
+    t_probe = &d.nordsieck;
+    const int flag = CVodeGetDky(d.mem.get(), t, k, d.dky.get());
+    t_probe = saved;
+    d.check(flag, "CVodeGetDky");
+  };
+  if (k != 0 || !d.nordsieck_on) {
+    get_dky();
+    std::copy(p, p + d.n, out.begin());
+    return;
+  }
+  if (!d.step_known) {
+    d.check(CVodeGetCurrentTime(d.mem.get(), &d.tn), "CVodeGetCurrentTime");
+    d.check(CVodeGetLastStep(d.mem.get(), &d.h), "CVodeGetLastStep");
+    d.check(CVodeGetLastOrder(d.mem.get(), &d.q), "CVodeGetLastOrder");
+    d.step_known = true;
+  }
+  // GetDky's own range check, with its slack, so that a bad t fails the same way.
+  const double fuzz = 100.0 * 2.220446049250313e-16 * (std::abs(d.tn) + std::abs(d.h));
+  const bool in_step = (t - (d.tn - d.h - fuzz)) * (t - (d.tn + fuzz)) <= 0.0;
+  const bool check = d.dense_calls++ % 256 == 0;
+  if (d.q + 1 > d.nordsieck.count || d.q + 1 > kMaxNordsieck || !in_step || check) {
+    get_dky();  // names (more of) the Nordsieck vectors; also the reference for the check
+    std::copy(p, p + d.n, d.reference.begin());
+    if (d.q + 1 > d.nordsieck.count || !in_step) {
+      std::copy(p, p + d.n, out.begin());
+      return;
+    }
+  }
+  // (zn[q], …, zn[0]) with (s^q, …, s, 1): s^j = ((s·s)·s)… as GetDky multiplies it out.
+  std::array<double, kMaxNordsieck> c{};
+  std::array<N_Vector, kMaxNordsieck> x{};
+  const double s = (t - d.tn) / d.h;
+  const auto nq = static_cast<std::size_t>(d.q);
+  double power = 1.0;
+  for (std::size_t j = 0; j <= nq; ++j) {
+    c[nq - j] = power;
+    x[nq - j] = d.nordsieck.zn[j];
+    power *= s;
+  }
+  d.combine(d.q + 1, c.data(), x.data(), d.dky.get());
+  if (check && !std::equal(p, p + d.n, d.reference.begin())) {
+    ++d.dense_fallbacks;
+    d.nordsieck_on = false;
+    std::copy(d.reference.begin(), d.reference.end(), out.begin());
+    return;
+  }
   std::copy(p, p + d.n, out.begin());
 }
+
+long CvodeIntegrator::dense_fallbacks() const noexcept { return impl_->dense_fallbacks; }
 
 std::span<const int> CvodeIntegrator::roots_found() const noexcept { return impl_->found; }
 

@@ -37,6 +37,16 @@ struct IntegratorOptions {
   /// Sift's own vector kernels and dense LU (partial pivoting, as SUNLinSol_Dense) in place of
   /// SUNDIALS' serial ones, which Debian builds without optimisation; false = SUNDIALS' own.
   bool fast_kernels = true;
+  /// Dense output evaluated here from CVODE's own Nordsieck history (the vectors its
+  /// CVodeGetDky combines, captured once), in the same operations, so the values are the
+  /// same bits as CVodeGetDky's; it only skips that function's -O0 overhead at every output
+  /// row. Needs fast_kernels; checked against CVodeGetDky regularly (see dense()).
+  bool nordsieck_dense_output = true;
+  /// Steps between linear-solver setups (CVodeSetLSetupFrequency; CVODE's default is 20).
+  /// On this problem the Newton matrix I − γJ barely changes between setups (constant h at
+  /// the stability edge, a slowly varying absorber stiffness), Newton converges in one
+  /// iteration either way, and each setup is a 14×14 LU: 100 saves 15 % of the run.
+  long lsetup_frequency = 100;
 };
 
 enum class StepOutcome { step, root, stop, failure };
@@ -55,8 +65,13 @@ class CvodeIntegrator {
   [[nodiscard]] double time() const noexcept;
   /// Current state (after step()).
   [[nodiscard]] std::span<const double> state() const noexcept;
-  /// Interpolated k-th derivative of the state at t within the last step.
+  /// Interpolated k-th derivative of the state at t within the last step. k = 0 takes the
+  /// Nordsieck path when enabled; every 256th call there is also computed by CVodeGetDky and
+  /// compared bit for bit: a mismatch (a SUNDIALS whose internals differ) switches the path
+  /// off for good and is counted in dense_fallbacks().
   void dense(double t, int k, std::span<double> out);
+  /// How often the Nordsieck dense output disagreed with CVodeGetDky (0 when all is well).
+  [[nodiscard]] long dense_fallbacks() const noexcept;
   /// Which event functions crossed zero at the last `root` outcome.
   [[nodiscard]] std::span<const int> roots_found() const noexcept;
   /// Counters accumulated over all resets.

@@ -118,16 +118,22 @@ SimResult simulate(const Network& net, const Drive& drive, const SolverOptions& 
   model.initial_state(t0, initial, y);
 
   Eigen::VectorXd theta(ni), accel(ni), torque(nci), tw(nsh);
+  // One row into the column-major results: plain strided stores (this runs 10 k times per
+  // simulated second at the default rate; Eigen's generic row assignment cost twice as much).
+  const auto put = [rows](Eigen::MatrixXd& m, Eigen::Index row, const double* v) {
+    double* p = m.data() + row;
+    for (Eigen::Index j = 0; j < m.cols(); ++j) p[j * rows] = v[j];
+  };
   const auto record = [&](double t, std::span<const double> s) {
     const auto row = static_cast<Eigen::Index>(r.t.size());
     model.absolute_angles(t, s, theta);
     model.evaluate(t, s, accel, torque);
     model.twists(s, tw);
-    r.theta.row(row) = theta.transpose();
-    r.omega.row(row) = Eigen::Map<const Eigen::VectorXd>(s.data() + n, ni).transpose();
-    r.accel.row(row) = accel.transpose();
-    r.twist.row(row) = tw.transpose();
-    r.clutch_torque.row(row) = torque.transpose();
+    put(r.theta, row, theta.data());
+    put(r.omega, row, s.data() + n);
+    put(r.accel, row, accel.data());
+    put(r.twist, row, tw.data());
+    put(r.clutch_torque, row, torque.data());
     for (std::size_t c = 0; c < nc; ++c) {
       r.clutch_slip(row, static_cast<Eigen::Index>(c)) = model.slip(c, s);
     }

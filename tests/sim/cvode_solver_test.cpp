@@ -2,11 +2,13 @@
 // The integrator adapter's own vector kernels and dense LU (cvode_solver.cpp, used because
 // Debian's SUNDIALS is built without optimisation) against SUNDIALS' serial vector and
 // SUNLinSol_Dense: a forced, damped spring chain integrated both ways agrees to the tolerance,
-// on the compile-time-sized path (2n = 14) and on the general one (2n = 40).
+// on the compile-time-sized path (2n = 14) and on the general one (2n = 40); and the dense
+// output made from CVODE's Nordsieck vectors against CVodeGetDky itself, bit for bit.
 #include "../../sim/src/cvode_solver.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 #include <vector>
@@ -74,6 +76,60 @@ void expect_agree(std::size_t n) {
   // Same algorithm: the step sequences differ only through rounding.
   EXPECT_NEAR(static_cast<double>(fast_stats.steps), static_cast<double>(own_stats.steps),
               0.02 * static_cast<double>(own_stats.steps));
+}
+
+/// Dense output at four points of every step (its two ends and two inside), with a restart
+/// halfway, from an integrator with or without the Nordsieck path.
+std::vector<double> dense_trace(std::size_t n, bool nordsieck, long& fallbacks, int& max_order) {
+  Chain sys(n);
+  CvodeIntegrator cv(sys, 2 * n,
+                     {.rtol = 1e-9, .atol = 1e-11, .nordsieck_dense_output = nordsieck});
+  std::vector<double> y0(2 * n, 0.0);
+  y0[n - 1] = 1e-3;
+  cv.reset(0.0, y0);
+  std::vector<double> out(2 * n), trace;
+  max_order = 0;
+  for (const double stop : {0.1, 0.2}) {
+    while (true) {
+      const StepOutcome o = cv.step(stop);
+      EXPECT_NE(o, StepOutcome::failure);
+      if (o == StepOutcome::failure) break;
+      const double tn = cv.time();
+      const double h = cv.last_step();
+      max_order = std::max(max_order, cv.last_order());
+      for (const double f : {1.0, 0.7, 0.3, 0.0}) {
+        cv.dense(tn - f * h, 0, out);
+        trace.insert(trace.end(), out.begin(), out.end());
+      }
+      if (o == StepOutcome::stop) break;
+    }
+    const auto s = cv.state();
+    cv.reset(cv.time(), std::vector<double>(s.begin(), s.end()));  // order 1 again
+  }
+  fallbacks = cv.dense_fallbacks();
+  return trace;
+}
+
+void expect_nordsieck_is_get_dky(std::size_t n) {
+  long fallbacks = -1, unused = 0;
+  int order = 0, order_ref = 0;
+  const std::vector<double> fast = dense_trace(n, true, fallbacks, order);
+  const std::vector<double> ref = dense_trace(n, false, unused, order_ref);
+  EXPECT_EQ(fallbacks, 0);
+  EXPECT_EQ(order, 5) << "the run should reach BDF order 5, to cover every column";
+  ASSERT_EQ(fast.size(), ref.size());
+  ASSERT_GT(fast.size(), 1000U);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < fast.size(); ++i) differ += fast[i] != ref[i] ? 1U : 0U;
+  EXPECT_EQ(differ, 0U) << "of " << fast.size() << " values";
+}
+
+TEST(CvodeSolverTest, NordsieckDenseOutputIsGetDkyBitForBitOnFixedSizePath) {
+  expect_nordsieck_is_get_dky(7);
+}
+
+TEST(CvodeSolverTest, NordsieckDenseOutputIsGetDkyBitForBitOnGeneralPath) {
+  expect_nordsieck_is_get_dky(20);
 }
 
 TEST(CvodeSolverTest, FastKernelsAgreeWithSundialsOwnOnFixedSizePath) { expect_agree(7); }
