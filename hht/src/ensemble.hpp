@@ -12,7 +12,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <memory>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "sift/hht/decomposition.hpp"
@@ -25,12 +27,14 @@ inline int resolve_threads(std::size_t threads) noexcept {
 }
 
 /// For each member i in [0, count): work(i, state) in parallel, then reduce(i, state) in
-/// increasing i, one at a time, on the calling thread. Members run in chunks of a few per
-/// thread, each member in its own state (made once per slot with make()); a chunk's members are
-/// handed to whichever thread is free (dynamic schedule), then reduced in order. work(i, .)
-/// must not depend on what a state held before, so the result is the same for any thread
-/// count; unlike an `ordered` loop, no thread waits for a slower one member by member, which
-/// matters on a loaded machine (two threads were slower than one there).
+/// increasing i, one at a time, on the calling thread. Members are handed out in increasing
+/// order to whichever thread is free; each runs in one of a ring of a few states per thread
+/// (made once per slot with make(); member i uses slot i % slots, free again once member
+/// i - slots has been reduced). The calling thread works on members too and, between them,
+/// reduces every member that is done, in order, while the other threads go on working: no
+/// barrier between members, so no thread waits for a slower one or for the reduction, which
+/// matters on a loaded machine. work(i, .) must not depend on what a state held before, so the
+/// result is the same for any thread count.
 template <class State, class Make, class Work, class Reduce>
 void ordered_ensemble(std::size_t count, std::size_t threads, Make make, Work work, Reduce reduce) {
   if (count == 0) return;
@@ -39,26 +43,59 @@ void ordered_ensemble(std::size_t count, std::size_t threads, Make make, Work wo
       std::min<std::size_t>(count, 3 * static_cast<std::size_t>(nthreads > 0 ? nthreads : 1));
   std::vector<std::optional<State>> state(slots);
   for (auto& s : state) s.emplace(make());
+  // done[s]: 1 + the last member whose work in slot s has finished (0: none yet).
+  const std::unique_ptr<std::atomic<std::size_t>[]> done(new std::atomic<std::size_t>[slots]);
+  for (std::size_t s = 0; s < slots; ++s) done[s].store(0, std::memory_order_relaxed);
+  std::atomic<std::size_t> next{0};     // the next member to hand out
+  std::atomic<std::size_t> reduced{0};  // members reduced so far
   std::exception_ptr error;
   std::atomic<bool> failed{false};
-  for (std::size_t start = 0; start < count && !failed.load(); start += slots) {
-    const std::size_t end = std::min(count, start + slots);
-    const auto span = static_cast<std::int64_t>(end - start);
-#pragma omp parallel for num_threads(nthreads) schedule(dynamic, 1)
-    for (std::int64_t j = 0; j < span; ++j) {
-      if (failed.load()) continue;
-      try {
-        work(start + static_cast<std::size_t>(j), *state[static_cast<std::size_t>(j)]);
-      } catch (...) {
+  const auto fail = [&](std::exception_ptr e) {
 #pragma omp critical(sift_hht_ensemble_error)
-        {
-          if (!error) error = std::current_exception();
-        }
-        failed.store(true);
+    {
+      if (!error) error = std::move(e);
+    }
+    failed.store(true);
+  };
+  // On the calling thread only: reduces, in order, the members whose work is done.
+  const auto drain = [&] {
+    for (std::size_t r = reduced.load(std::memory_order_relaxed); r < count; ++r) {
+      if (failed.load() || done[r % slots].load(std::memory_order_acquire) != r + 1) return;
+      try {
+        reduce(r, *state[r % slots]);
+      } catch (...) {
+        fail(std::current_exception());
+        return;
+      }
+      reduced.store(r + 1, std::memory_order_release);
+    }
+  };
+#pragma omp parallel num_threads(nthreads)
+  {
+    const bool caller = omp_get_thread_num() == 0;  // the encountering thread
+    for (;;) {
+      if (caller) drain();
+      const std::size_t i = next.fetch_add(1);
+      if (i >= count || failed.load()) break;
+      while (reduced.load(std::memory_order_acquire) + slots <= i && !failed.load()) {
+        if (caller) drain();
+        if (reduced.load(std::memory_order_acquire) + slots <= i) std::this_thread::yield();
+      }
+      if (failed.load()) break;
+      try {
+        work(i, *state[i % slots]);
+      } catch (...) {
+        fail(std::current_exception());
+        break;
+      }
+      done[i % slots].store(i + 1, std::memory_order_release);
+    }
+    if (caller) {
+      while (reduced.load(std::memory_order_relaxed) < count && !failed.load()) {
+        drain();
+        if (reduced.load(std::memory_order_relaxed) < count) std::this_thread::yield();
       }
     }
-    if (failed.load()) break;
-    for (std::size_t i = start; i < end; ++i) reduce(i, *state[i - start]);
   }
   if (error) std::rethrow_exception(error);
 }

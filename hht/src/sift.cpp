@@ -4,11 +4,13 @@
 //   - before the pass, the extrema of h (found by the previous pass) get their boundary knots
 //     and both splines are solved;
 //   - the pass goes through the samples in blocks of Workspace::kBlock. For each block it
-//     evaluates each envelope segment by segment into a small buffer (the first sample of every
-//     segment is precomputed from its knot, so there is no per-sample search: a segment writes
-//     four samples at a time from its first sample, and the next segment overwrites whatever
-//     ran past its end), then writes h - (upper + lower) / 2 and accumulates what the stopping
-//     rule needs, and finally feeds the block just written to the extrema search of the next
+//     evaluates each envelope segment by segment (the first sample of every segment is
+//     precomputed from its knot, so there is no per-sample search: a segment writes eight
+//     samples from its first one, then four at a time, and the next segment overwrites
+//     whatever ran past its end): the upper envelope into a small buffer, the lower one
+//     straight into h - (upper + lower) / 2 under the plain rules (into a second buffer, then
+//     combined with what the rule accumulates, under the others, and at the very end), and
+//     finally feeds the block just written to the extrema search of the next
 //     sifting (ExtremaScanner, bit masks 64 samples at a time) while it is still in L1.
 // The arithmetic per sample is exactly that of evaluating each envelope's cubic at the sample
 // (x - t_j, Horner from the highest coefficient) and subtracting the mean, so the result does
@@ -34,8 +36,6 @@ Workspace::Workspace(std::size_t len, const EmdOptions& opts) : n(len), h0(len) 
   const std::size_t knots = n / 2 + 2 + 2 * room + 3;
   upper_env.reserve(knots);
   lower_env.reserve(knots);
-  upper_start.resize(knots + 1);
-  lower_start.resize(knots + 1);
   upper_block.resize(kBlock + 8);
   lower_block.resize(kBlock + 8);
 }
@@ -69,73 +69,95 @@ inline void pass_sample(PassOut& o, double u, double l, double hv, double* out_i
   }
 }
 
-// start[j] = first sample of segment j = ceil(t_j) for 1 <= j < segments, start[0] the lowest
-// value and start[segments] the highest, so that sample i is in the segment j with
-// start[j] <= i < start[j + 1]: the last knot t_j <= i, clamped to the end segments (for
-// integer i, t <= i exactly when ceil(t) <= i). Returns the segment of sample 0.
-std::size_t segment_starts(const PiecewiseCubic& p, std::ptrdiff_t* start) noexcept {
+// The first sample of segment `next` (that is, the end of segment next - 1): ceil(t_next) for
+// 1 <= next < segs, so that sample i is in the segment j with start(j) <= i < start(j + 1),
+// i.e. the last knot t_j <= i (for integer i, t <= i exactly when ceil(t) <= i); the first
+// segment reaches down to any sample and the last one up to any. Computed where it is needed, from
+// the knot, rather than stored (one array less to write and read per sifting, which counts once the
+// knots leave the caches).
+inline std::ptrdiff_t segment_end(const double* t, std::size_t next, std::size_t segs) noexcept {
+  if (next >= segs) return std::numeric_limits<std::ptrdiff_t>::max();
+  const double tj = t[next];  // |tj| < 2 n: mirrored knots stay within one length of the ends
+  auto c = static_cast<std::ptrdiff_t>(tj);
+  c += static_cast<std::ptrdiff_t>(static_cast<double>(c) < tj);
+  return c;
+}
+
+// The segment of sample 0.
+std::size_t first_segment(const PiecewiseCubic& p) noexcept {
   const std::size_t segs = p.segments();
-  const double* t = p.t();
-  start[0] = std::numeric_limits<std::ptrdiff_t>::min();
-  for (std::size_t j = 1; j < segs; ++j) {
-    const double tj = t[j];  // |tj| < 2 n: mirrored knots stay within one length of the ends
-    auto c = static_cast<std::ptrdiff_t>(tj);
-    c += static_cast<std::ptrdiff_t>(static_cast<double>(c) < tj);
-    start[j] = c;
-  }
-  start[segs] = std::numeric_limits<std::ptrdiff_t>::max();
   std::size_t j0 = 0;
-  while (start[j0 + 1] <= 0) ++j0;
+  while (segment_end(p.t(), j0 + 1, segs) <= 0) ++j0;
   return j0;
 }
 
-// Envelope p at samples [b0, b1) into buf[0 .. b1 - b0) (buf has 3 entries of slack past
-// that). `j` is the segment of sample b0 on entry and that of sample b1 on return (or a segment
-// before it that ends at b1, which the next call steps over).
-void eval_block_base(const PiecewiseCubic& p, const std::ptrdiff_t* start, std::size_t& j,
-                     std::ptrdiff_t b0, std::ptrdiff_t b1, double* buf) noexcept {
+// Envelope p at samples [b0, b1). Without kMean, into buf[0 .. b1 - b0); with kMean, the
+// sifted samples h[o] - (u[o] + p(b0 + o)) / 2 into buf[o] (buf, u and h indexed from the
+// block start). Every segment writes at least 8 samples from its first one and then 4 at a
+// time until its end, so buf, u and h need 7 entries of slack past b1 - b0; the next segment
+// overwrites what ran past the end. Short segments (the first IMFs of noise-like signals)
+// thus take no data-dependent branch. `seg` is the segment of sample b0 on entry and that of
+// sample b1 on return (or a segment before it that ends at b1, which the next call steps over).
+template <bool kMean>
+void eval_block_base(const PiecewiseCubic& p, std::size_t& seg, std::ptrdiff_t b0,
+                     std::ptrdiff_t b1, double* buf, const double* u, const double* h) noexcept {
   const double *pt = p.t(), *pa = p.a(), *pb = p.b(), *pc = p.c(), *pd = p.d();
+  const std::size_t segs = p.segments();
+  std::size_t j = seg;  // in a register, not through the reference, across segments
   std::ptrdiff_t i = b0;
   for (;;) {
-    const std::ptrdiff_t end = start[j + 1];
+    const std::ptrdiff_t end = segment_end(pt, j + 1, segs);
     const std::ptrdiff_t lim = std::min(end, b1);
-    double* o = buf + (i - b0);
+    std::ptrdiff_t o = i - b0;
 #if defined(__SSE2__)
     const __m128d t = _mm_set1_pd(pt[j]), a = _mm_set1_pd(pa[j]), b = _mm_set1_pd(pb[j]),
                   c = _mm_set1_pd(pc[j]), d = _mm_set1_pd(pd[j]);
-    const __m128d two = _mm_set1_pd(2.0), four = _mm_set1_pd(4.0);
+    const __m128d two = _mm_set1_pd(2.0), half = _mm_set1_pd(0.5);
     __m128d x = _mm_add_pd(_mm_set1_pd(static_cast<double>(i)), _mm_set_pd(1.0, 0.0));
-    do {
-      const __m128d s0 = _mm_sub_pd(x, t);
-      const __m128d s1 = _mm_sub_pd(_mm_add_pd(x, two), t);
-      const __m128d y0 = _mm_add_pd(
-          a, _mm_mul_pd(s0, _mm_add_pd(b, _mm_mul_pd(s0, _mm_add_pd(c, _mm_mul_pd(s0, d))))));
-      const __m128d y1 = _mm_add_pd(
-          a, _mm_mul_pd(s1, _mm_add_pd(b, _mm_mul_pd(s1, _mm_add_pd(c, _mm_mul_pd(s1, d))))));
-      _mm_storeu_pd(o, y0);
-      _mm_storeu_pd(o + 2, y1);
-      x = _mm_add_pd(x, four);
+    const auto put = [&](std::ptrdiff_t at, __m128d xs) noexcept {
+      const __m128d s = _mm_sub_pd(xs, t);
+      const __m128d y = _mm_add_pd(
+          a, _mm_mul_pd(s, _mm_add_pd(b, _mm_mul_pd(s, _mm_add_pd(c, _mm_mul_pd(s, d))))));
+      if constexpr (kMean) {
+        const __m128d mean = _mm_mul_pd(half, _mm_add_pd(_mm_loadu_pd(u + at), y));
+        _mm_storeu_pd(buf + at, _mm_sub_pd(_mm_loadu_pd(h + at), mean));
+      } else {
+        _mm_storeu_pd(buf + at, y);
+      }
+    };
+    put(o, x);
+    x = _mm_add_pd(x, two);
+    put(o + 2, x);
+    x = _mm_add_pd(x, two);
+    put(o + 4, x);
+    x = _mm_add_pd(x, two);
+    put(o + 6, x);
+    x = _mm_add_pd(x, two);
+    o += 8;
+    i += 8;
+    while (i < lim) {
+      put(o, x);
+      x = _mm_add_pd(x, two);
+      put(o + 2, x);
+      x = _mm_add_pd(x, two);
       o += 4;
       i += 4;
-    } while (i < lim);
+    }
 #else
     const double t = pt[j], a = pa[j], b = pb[j], c = pc[j], d = pd[j];
-    double x = static_cast<double>(i);
-    do {
-      for (int r = 0; r < 4; ++r) {
-        const double s = (x + static_cast<double>(r)) - t;
-        o[r] = a + s * (b + s * (c + s * d));
-      }
-      x += 4.0;
-      o += 4;
-      i += 4;
-    } while (i < lim);
+    const std::ptrdiff_t stop = i + 8 > lim ? i + 8 : lim;
+    for (; i < stop; ++i, ++o) {
+      const double s = static_cast<double>(i) - t;
+      const double y = a + s * (b + s * (c + s * d));
+      buf[o] = kMean ? h[o] - 0.5 * (u[o] + y) : y;
+    }
 #endif
-    if (end > b1) return;  // segment j goes on into the next block
+    if (end > b1) break;  // segment j goes on into the next block
     i = end;
     ++j;
-    if (i >= b1) return;
+    if (i >= b1) break;
   }
+  seg = j;
 }
 
 // out[i] = h[i] - (u[i] + l[i]) / 2 over one block (u, l indexed from the block start).
@@ -156,37 +178,55 @@ void combine_plain_base(const double* u, const double* l, const double* h, doubl
 // The same two kernels on 4-wide AVX2 vectors, for CPUs that have them. Only IEEE additions,
 // subtractions and multiplications (no FMA), in the same order: the bits are those of the
 // SSE2 and scalar versions.
-__attribute__((target("avx2"))) void eval_block_avx2(const PiecewiseCubic& p,
-                                                     const std::ptrdiff_t* start, std::size_t& j,
+template <bool kMean>
+__attribute__((target("avx2"))) void eval_block_avx2(const PiecewiseCubic& p, std::size_t& seg,
                                                      std::ptrdiff_t b0, std::ptrdiff_t b1,
-                                                     double* buf) noexcept {
+                                                     double* buf, const double* u,
+                                                     const double* h) noexcept {
   const double *pt = p.t(), *pa = p.a(), *pb = p.b(), *pc = p.c(), *pd = p.d();
-  const __m256d four = _mm256_set1_pd(4.0);
+  const std::size_t segs = p.segments();
+  std::size_t j = seg;
+  const __m256d four = _mm256_set1_pd(4.0), half = _mm256_set1_pd(0.5);
   const __m256d ramp = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
   std::ptrdiff_t i = b0;
   for (;;) {
-    const std::ptrdiff_t end = start[j + 1];
+    const std::ptrdiff_t end = segment_end(pt, j + 1, segs);
     const std::ptrdiff_t lim = std::min(end, b1);
-    double* o = buf + (i - b0);
+    std::ptrdiff_t o = i - b0;
     const __m256d t = _mm256_broadcast_sd(pt + j), a = _mm256_broadcast_sd(pa + j),
                   b = _mm256_broadcast_sd(pb + j), c = _mm256_broadcast_sd(pc + j),
                   d = _mm256_broadcast_sd(pd + j);
     __m256d x = _mm256_add_pd(_mm256_set1_pd(static_cast<double>(i)), ramp);
-    do {
-      const __m256d s = _mm256_sub_pd(x, t);
+    const auto put = [&](std::ptrdiff_t at, __m256d xs) __attribute__((target("avx2"))) {
+      const __m256d s = _mm256_sub_pd(xs, t);
       const __m256d y = _mm256_add_pd(
           a, _mm256_mul_pd(
                  s, _mm256_add_pd(b, _mm256_mul_pd(s, _mm256_add_pd(c, _mm256_mul_pd(s, d))))));
-      _mm256_storeu_pd(o, y);
+      if constexpr (kMean) {
+        const __m256d mean = _mm256_mul_pd(half, _mm256_add_pd(_mm256_loadu_pd(u + at), y));
+        _mm256_storeu_pd(buf + at, _mm256_sub_pd(_mm256_loadu_pd(h + at), mean));
+      } else {
+        _mm256_storeu_pd(buf + at, y);
+      }
+    };
+    put(o, x);
+    x = _mm256_add_pd(x, four);
+    put(o + 4, x);
+    x = _mm256_add_pd(x, four);
+    o += 8;
+    i += 8;
+    while (i < lim) {
+      put(o, x);
       x = _mm256_add_pd(x, four);
       o += 4;
       i += 4;
-    } while (i < lim);
-    if (end > b1) return;
+    }
+    if (end > b1) break;
     i = end;
     ++j;
-    if (i >= b1) return;
+    if (i >= b1) break;
   }
+  seg = j;
 }
 
 __attribute__((target("avx2"))) void combine_plain_avx2(const double* u, const double* l,
@@ -203,19 +243,20 @@ __attribute__((target("avx2"))) void combine_plain_avx2(const double* u, const d
 }
 #endif
 
-using EvalBlockFn = void (*)(const PiecewiseCubic&, const std::ptrdiff_t*, std::size_t&,
-                             std::ptrdiff_t, std::ptrdiff_t, double*) noexcept;
+using EvalBlockFn = void (*)(const PiecewiseCubic&, std::size_t&, std::ptrdiff_t, std::ptrdiff_t,
+                             double*, const double*, const double*) noexcept;
 using CombineFn = void (*)(const double*, const double*, const double*, double*,
                            std::size_t) noexcept;
 
 struct Kernels {
-  EvalBlockFn eval = &eval_block_base;
+  EvalBlockFn eval = &eval_block_base<false>;
+  EvalBlockFn eval_mean = &eval_block_base<true>;
   CombineFn combine = &combine_plain_base;
 };
 
 Kernels kernels() noexcept {
 #if SIFT_HHT_X86_DISPATCH
-  if (avx2_enabled()) return {&eval_block_avx2, &combine_plain_avx2};
+  if (avx2_enabled()) return {&eval_block_avx2<false>, &eval_block_avx2<true>, &combine_plain_avx2};
 #endif
   return {};
 }
@@ -231,18 +272,23 @@ PassOut fused_pass(const double* h, double* out, Workspace& ws, double theta1, d
   const ExtremaOut eo{nu.interior_t(), nu.interior_v(), nl.interior_t(), nl.interior_v()};
   ExtremaScanner scanner(n, &eo);
   const Kernels kern = kernels();
-  std::size_t ju = segment_starts(ws.upper_env, ws.upper_start.data());
-  std::size_t jl = segment_starts(ws.lower_env, ws.lower_start.data());
+  std::size_t ju = first_segment(ws.upper_env);
+  std::size_t jl = first_segment(ws.lower_env);
   double* ub = ws.upper_block.data();
   double* lb = ws.lower_block.data();
   PassOut o;
   for (std::size_t b0 = 0; b0 < n; b0 += Workspace::kBlock) {
     const std::size_t b1 = std::min(n, b0 + Workspace::kBlock);
     const std::size_t len = b1 - b0;
-    kern.eval(ws.upper_env, ws.upper_start.data(), ju, static_cast<std::ptrdiff_t>(b0),
-              static_cast<std::ptrdiff_t>(b1), ub);
-    kern.eval(ws.lower_env, ws.lower_start.data(), jl, static_cast<std::ptrdiff_t>(b0),
-              static_cast<std::ptrdiff_t>(b1), lb);
+    const auto i0 = static_cast<std::ptrdiff_t>(b0), i1 = static_cast<std::ptrdiff_t>(b1);
+    kern.eval(ws.upper_env, ju, i0, i1, ub, nullptr, nullptr);
+    if (kKind == PassKind::plain && b1 + 8 <= n) {
+      // The lower envelope straight into the output (h and out have the slack).
+      kern.eval_mean(ws.lower_env, jl, i0, i1, out + b0, ub, h + b0);
+      scanner.feed(out, b1);
+      continue;
+    }
+    kern.eval(ws.lower_env, jl, i0, i1, lb, nullptr, nullptr);
     if constexpr (kKind == PassKind::plain) {
       kern.combine(ub, lb, h + b0, out + b0, len);
     } else {

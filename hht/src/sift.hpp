@@ -27,8 +27,6 @@ struct Workspace {
   KnotBuffer upper[2], lower[2];
   unsigned cur = 0;
   PiecewiseCubic upper_env, lower_env;
-  /// First sample of each envelope segment (ceil of its knot; sentinels at both ends).
-  std::vector<std::ptrdiff_t> upper_start, lower_start;
   std::vector<double> upper_block, lower_block;  ///< one block of each envelope
 };
 

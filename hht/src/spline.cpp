@@ -5,7 +5,8 @@
 //    Not-a-knot (third derivative continuous at t_1 and t_{m-2}) gives
 //    M_0 = ((h_0 + h_1) M_1 - h_0 M_2) / h_1, which substituted into the first row keeps the
 //    system tridiagonal and strictly diagonally dominant; likewise at the right end. The system
-//    is solved directly by the Thomas algorithm, O(m), no pivoting needed.
+//    is solved directly, O(m), no pivoting needed, by Gaussian elimination from both ends
+//    towards the middle (see TwoSidedSolve), for M_j / 6.
 //  - PCHIP: Fritsch & Carlson (1980) slopes with Moler's weighted harmonic mean and the
 //    shape-preserving three-point end rule (as MATLAB's pchip documents it).
 //  - Akima (1970): slopes weighted by the differences of neighbouring secant slopes, with two
@@ -15,9 +16,7 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "simd.hpp"
 
 namespace sift::hht::detail {
 
@@ -77,141 +76,243 @@ void PiecewiseCubic::build_parabola() {
 
 namespace {
 
-// delta[j] = (v[j + 1] - v[j]) / (t[j + 1] - t[j]) for j < m - 1: the secant slopes, apart
-// from the solve's dependency chain so that their divisions go two at a time.
-void secants(const double* t, const double* v, std::size_t m, double* delta) noexcept {
-  std::size_t j = 0;
-#if defined(__SSE2__)
-  for (; j + 2 < m; j += 2) {
-    const __m128d h = _mm_sub_pd(_mm_loadu_pd(t + j + 1), _mm_loadu_pd(t + j));
-    const __m128d dv = _mm_sub_pd(_mm_loadu_pd(v + j + 1), _mm_loadu_pd(v + j));
-    _mm_storeu_pd(delta + j, _mm_div_pd(dv, h));
-  }
-#endif
-  for (; j + 1 < m; ++j) delta[j] = (v[j + 1] - v[j]) / (t[j + 1] - t[j]);
+// The elementwise passes of the cubic solve. Each element is computed on its own with plain
+// IEEE operations, so the vector width the compiler picks does not change the bits; each pass
+// is compiled for the x86-64 baseline and, where available, as an AVX2 clone (4-wide
+// divisions, which cost here what 2-wide ones cost). No FMA in either.
+
+// delta[j] = (v[j + 1] - v[j]) / (t[j + 1] - t[j]) for j < m - 1: the secant slopes.
+[[gnu::always_inline]] inline void secants_body(const double* __restrict t,
+                                                const double* __restrict v, std::size_t m,
+                                                double* __restrict delta) noexcept {
+  for (std::size_t j = 0; j + 1 < m; ++j) delta[j] = (v[j + 1] - v[j]) / (t[j + 1] - t[j]);
 }
 
-// The cubic spline solve in stages, so that two independent solves (the upper and the lower
-// envelope) can run interleaved: each stage of the Thomas algorithm is a chain of dependent
-// divisions, and two chains side by side hide each other's latency. The arithmetic of each
-// solve is exactly that of a solve alone.
-struct CubicSolve {
+// From the secant slopes (in b) and the solution mu_j = M_j / 6 (in d, m entries) to the
+// coefficients of each segment: b = delta - h (2 mu_j + mu_{j+1}), c = 3 mu_j,
+// d = (mu_{j+1} - mu_j) / h. d[j + 1] is read before d[j] is overwritten.
+[[gnu::always_inline]] inline void coefficients_body(const double* __restrict t, std::size_t m,
+                                                     double* __restrict b, double* __restrict c,
+                                                     double* __restrict d) noexcept {
+  for (std::size_t j = 0; j + 1 < m; ++j) {
+    const double h = t[j + 1] - t[j];
+    const double mj = d[j], m1 = d[j + 1];
+    b[j] = b[j] - h * (2.0 * mj + m1);
+    c[j] = 3.0 * mj;
+    d[j] = (m1 - mj) / h;
+  }
+}
+
+void secants_base(const double* t, const double* v, std::size_t m, double* delta) noexcept {
+  secants_body(t, v, m, delta);
+}
+void coefficients_base(const double* t, std::size_t m, double* b, double* c, double* d) noexcept {
+  coefficients_body(t, m, b, c, d);
+}
+
+#if SIFT_HHT_X86_DISPATCH
+__attribute__((target("avx2"))) void secants_avx2(const double* t, const double* v, std::size_t m,
+                                                  double* delta) noexcept {
+  secants_body(t, v, m, delta);
+}
+__attribute__((target("avx2"))) void coefficients_avx2(const double* t, std::size_t m, double* b,
+                                                       double* c, double* d) noexcept {
+  coefficients_body(t, m, b, c, d);
+}
+#endif
+
+using SecantsFn = void (*)(const double*, const double*, std::size_t, double*) noexcept;
+using CoefficientsFn = void (*)(const double*, std::size_t, double*, double*, double*) noexcept;
+
+struct Passes {
+  SecantsFn secants = &secants_base;
+  CoefficientsFn coefficients = &coefficients_base;
+};
+
+Passes passes() noexcept {
+#if SIFT_HHT_X86_DISPATCH
+  if (avx2_enabled()) return {&secants_avx2, &coefficients_avx2};
+#endif
+  return {};
+}
+
+// One cubic spline system in mu_j = M_j / 6, rows j = 1 .. m - 2 (m >= 3; m >= 4 for
+// not-a-knot, whose end rows 1 and m - 2 then differ):
+//   h_{j-1} mu_{j-1} + 2 (h_{j-1} + h_j) mu_j + h_j mu_{j+1} = delta_j - delta_{j-1},
+// with the not-a-knot rows 1 and m - 2 as in the header comment (the 6 divided out), and
+// mu_0 = mu_{m-1} = 0 for the natural spline.
+//
+// It is eliminated from both ends towards a middle row p ("burn from both ends"): a downward
+// recurrence over rows 1 .. p - 1 and an upward one over rows m - 2 .. p + 1, which do not
+// depend on each other, so that one system gives two chains of dependent operations and the
+// two envelopes four. Row p then has both neighbours eliminated and gives mu_p; the back
+// substitution runs outwards from p, again as two independent chains. Each elimination step
+// keeps the reciprocal q of its pivot, so the chain per row is one multiplication, one
+// subtraction and one division (the product of the neighbours' off-diagonals is formed aside),
+// and the back substitution one multiplication and one subtraction:
+//   down: pivot_j = dg_j - (sub_j sup_{j-1}) q_{j-1},  q_j = 1 / pivot_j,
+//         e_j = (r_j - sub_j e_{j-1}) q_j,  g_j = sup_j q_j,   then mu_j = e_j - g_j mu_{j+1};
+//   up:   the same with sub and sup exchanged,                  then mu_j = e_j - g_j mu_{j-1}.
+// The system is strictly diagonally dominant, so neither direction needs pivoting.
+struct TwoSidedSolve {
   const double* t;
-  const double* v;
   std::size_t m;
   bool not_a_knot;
-  double* diag;   // c_: the modified diagonal
-  double* rhs;    // d_: the modified right-hand side, then M
-  double* delta;  // b_: the secant slope of each segment, reused by the coefficients
-  double h_prev = 0.0, delta_prev = 0.0, sup_prev = 0.0, m_next = 0.0;
+  const double* delta;                                // b_: the secant slopes
+  double* g;                                          // c_: the eliminated coupling of each row
+  double* e;                                          // d_: the eliminated right-hand side, then mu
+  std::size_t p;                                      // the middle row
+  double q_down = 0.0, e_down = 0.0, sup_down = 0.0;  // row just eliminated going down
+  double q_up = 0.0, e_up = 0.0, sub_up = 0.0;        // row just eliminated going up
+  double mu_down = 0.0, mu_up = 0.0;                  // back substitution
 
-  CubicSolve(const double* tt, const double* vv, std::size_t mm, bool nak, double* b, double* c,
-             double* d) noexcept
-      : t(tt), v(vv), m(mm), not_a_knot(nak), diag(c), rhs(d), delta(b) {
-    secants(t, v, m, delta);
-    h_prev = t[1] - t[0];
-    delta_prev = delta[0];
-  }
+  TwoSidedSolve(const double* tt, std::size_t mm, bool nak, double* b, double* c,
+                double* d) noexcept
+      : t(tt), m(mm), not_a_knot(nak), delta(b), g(c), e(d), p(1 + (mm - 2) / 2) {}
 
-  // Row j (1 <= j <= m - 2) of the forward elimination, fused with its assembly.
-  // Row j: sub h_{j-1}, diag 2 (h_{j-1} + h_j), sup h_j.
-  void forward(std::size_t j) noexcept {
-    const double h = t[j + 1] - t[j];
-    const double dl = delta[j];
-    double sub = h_prev;
-    double dg = 2.0 * (h_prev + h);
-    double sup = h;
-    if (not_a_knot) {  // m >= 4 here, so rows 1 and m - 2 are distinct
+  struct Row {
+    double sub, dg, sup, r;
+  };
+  // Row j with the not-a-knot end rows (for the first row of each chain and the middle row).
+  [[nodiscard]] Row row(std::size_t j) const noexcept {
+    const double hp = t[j] - t[j - 1], h = t[j + 1] - t[j];
+    Row w{hp, 2.0 * (hp + h), h, delta[j] - delta[j - 1]};
+    if (not_a_knot) {
       if (j == 1) {
-        dg = (h_prev + h) * (h_prev + 2.0 * h) / h;
-        sup = (h * h - h_prev * h_prev) / h;
+        w.dg = (hp + h) * (hp + 2.0 * h) / h;
+        w.sup = (h * h - hp * hp) / h;
       }
       if (j + 2 == m) {
-        sub = (h_prev * h_prev - h * h) / h_prev;
-        dg = (h_prev + h) * (h + 2.0 * h_prev) / h_prev;
+        w.sub = (hp * hp - h * h) / hp;
+        w.dg = (hp + h) * (h + 2.0 * hp) / hp;
       }
     }
-    double r = 6.0 * (dl - delta_prev);
-    if (j > 1) {
-      const double w = sub / diag[j - 1];
-      dg -= w * sup_prev;
-      r -= w * rhs[j - 1];
+    return w;
+  }
+
+  // Interior rows going down: 2 .. p - 1; going up: m - 3 .. p + 1.
+  [[nodiscard]] std::size_t down_rows() const noexcept { return p >= 2 ? p - 2 : 0; }
+  [[nodiscard]] std::size_t up_rows() const noexcept { return m >= p + 3 ? m - 3 - p : 0; }
+
+  // The first row of each chain: row 1 going down (if p > 1), row m - 2 going up (if
+  // p < m - 2).
+  void start() noexcept {
+    if (p > 1) {
+      const Row w = row(1);
+      const double q = 1.0 / w.dg;
+      e_down = w.r * q;
+      e[1] = e_down;
+      g[1] = w.sup * q;
+      q_down = q;
+      sup_down = w.sup;
     }
-    diag[j] = dg;
-    rhs[j] = r;
-    sup_prev = sup;
-    h_prev = h;
-    delta_prev = dl;
-  }
-
-  void start_back() noexcept {
-    const std::size_t last = m - 2;
-    m_next = rhs[last] / diag[last];
-    rhs[last] = m_next;
-  }
-
-  // Back substitution of row j (m - 3 >= j >= 1); M_j overwrites rhs[j]. The sup of row j is
-  // recomputed from h_j.
-  void back(std::size_t j) noexcept {
-    double sup = t[j + 1] - t[j];
-    if (not_a_knot && j == 1) {
-      const double h0 = t[1] - t[0];
-      sup = (sup * sup - h0 * h0) / sup;
+    if (p + 2 < m) {
+      const std::size_t j = m - 2;
+      const Row w = row(j);
+      const double q = 1.0 / w.dg;
+      e_up = w.r * q;
+      e[j] = e_up;
+      g[j] = w.sub * q;
+      q_up = q;
+      sub_up = w.sub;
     }
-    m_next = (rhs[j] - sup * m_next) / diag[j];
-    rhs[j] = m_next;
   }
 
-  void finish() noexcept {
+  // Interior row j going down (1 < j < p, so not an end row).
+  void down(std::size_t j) noexcept {
+    const double hp = t[j] - t[j - 1], h = t[j + 1] - t[j];
+    const double r = delta[j] - delta[j - 1];
+    const double q = 1.0 / (2.0 * (hp + h) - (hp * sup_down) * q_down);
+    const double ej = (r - hp * e_down) * q;
+    e[j] = ej;
+    g[j] = h * q;
+    q_down = q;
+    e_down = ej;
+    sup_down = h;
+  }
+
+  // Interior row j going up (p < j < m - 2).
+  void up(std::size_t j) noexcept {
+    const double hp = t[j] - t[j - 1], h = t[j + 1] - t[j];
+    const double r = delta[j] - delta[j - 1];
+    const double q = 1.0 / (2.0 * (hp + h) - (h * sub_up) * q_up);
+    const double ej = (r - h * e_up) * q;
+    e[j] = ej;
+    g[j] = hp * q;
+    q_up = q;
+    e_up = ej;
+    sub_up = hp;
+  }
+
+  // Row p, with row p - 1 (if any) and row p + 1 (if any) eliminated.
+  void middle() noexcept {
+    const Row w = row(p);
+    double den = w.dg;
+    double num = w.r;
+    if (p > 1) {
+      den -= (w.sub * sup_down) * q_down;
+      num -= w.sub * e_down;
+    }
+    if (p + 2 < m) {
+      den -= (w.sup * sub_up) * q_up;
+      num -= w.sup * e_up;
+    }
+    const double mu = num / den;
+    e[p] = mu;
+    mu_down = mu;
+    mu_up = mu;
+  }
+
+  // Back substitution: rows p - 1 .. 1 and p + 1 .. m - 2.
+  [[nodiscard]] std::size_t back_down_rows() const noexcept { return p - 1; }
+  [[nodiscard]] std::size_t back_up_rows() const noexcept { return m - 2 - p; }
+  void back_down(std::size_t s) noexcept {  // row p - 1 - s
+    const std::size_t j = p - 1 - s;
+    mu_down = e[j] - g[j] * mu_down;
+    e[j] = mu_down;
+  }
+  void back_up(std::size_t s) noexcept {  // row p + 1 + s
+    const std::size_t j = p + 1 + s;
+    mu_up = e[j] - g[j] * mu_up;
+    e[j] = mu_up;
+  }
+
+  // mu_0 and mu_{m-1}: the not-a-knot conditions, or zero.
+  void ends() noexcept {
     if (not_a_knot) {
       const double h0 = t[1] - t[0], h1 = t[2] - t[1];
-      rhs[0] = ((h0 + h1) * rhs[1] - h0 * rhs[2]) / h1;
+      e[0] = ((h0 + h1) * e[1] - h0 * e[2]) / h1;
       const double hl = t[m - 1] - t[m - 2], hp = t[m - 2] - t[m - 3];
-      rhs[m - 1] = ((hp + hl) * rhs[m - 2] - hl * rhs[m - 3]) / hp;
+      e[m - 1] = ((hp + hl) * e[m - 2] - hl * e[m - 3]) / hp;
     } else {
-      rhs[0] = 0.0;
-      rhs[m - 1] = 0.0;
-    }
-    // Coefficients per segment: b = delta - h (2 M_j + M_{j+1}) / 6, c = M_j / 2,
-    // d = (M_{j+1} - M_j) / (6 h). M lives in d_ (rhs), read ahead of being overwritten;
-    // delta in b_ from the forward pass.
-    double* b = delta;
-    double* c = diag;
-    double* d = rhs;
-    std::size_t j = 0;
-#if defined(__SSE2__)
-    // Two segments at a time (the divisions dominate; divpd does two for the price of one).
-    // M_j, M_{j+1}, M_{j+2} are loaded before d_j, d_{j+1} overwrite M_j, M_{j+1}.
-    const __m128d two = _mm_set1_pd(2.0), six = _mm_set1_pd(6.0), half = _mm_set1_pd(0.5);
-    for (; j + 2 < m; j += 2) {
-      const __m128d h = _mm_sub_pd(_mm_loadu_pd(t + j + 1), _mm_loadu_pd(t + j));
-      const __m128d mj = _mm_loadu_pd(rhs + j), m1 = _mm_loadu_pd(rhs + j + 1);
-      const __m128d dl = _mm_loadu_pd(delta + j);
-      const __m128d bj =
-          _mm_sub_pd(dl, _mm_div_pd(_mm_mul_pd(h, _mm_add_pd(_mm_mul_pd(two, mj), m1)), six));
-      const __m128d dj = _mm_div_pd(_mm_sub_pd(m1, mj), _mm_mul_pd(six, h));
-      _mm_storeu_pd(b + j, bj);
-      _mm_storeu_pd(c + j, _mm_mul_pd(half, mj));
-      _mm_storeu_pd(d + j, dj);
-    }
-#endif
-    double mj = rhs[j];
-    for (; j + 1 < m; ++j) {
-      const double h = t[j + 1] - t[j];
-      const double m1 = rhs[j + 1];
-      b[j] = delta[j] - h * (2.0 * mj + m1) / 6.0;
-      c[j] = 0.5 * mj;
-      d[j] = (m1 - mj) / (6.0 * h);
-      mj = m1;
+      e[0] = 0.0;
+      e[m - 1] = 0.0;
     }
   }
 
-  void forward_all(std::size_t from) noexcept {
-    for (std::size_t j = from; j + 1 < m; ++j) forward(j);
+  // Both chains of this system alone, interleaved with each other.
+  void eliminate() noexcept {
+    start();
+    const std::size_t nd = down_rows(), nu = up_rows();
+    const std::size_t both = std::min(nd, nu);
+    for (std::size_t s = 0; s < both; ++s) {
+      down(2 + s);
+      up(m - 3 - s);
+    }
+    for (std::size_t s = both; s < nd; ++s) down(2 + s);
+    for (std::size_t s = both; s < nu; ++s) up(m - 3 - s);
+    middle();
   }
-  // Rows m - 3 - from down to 1.
-  void back_all(std::size_t from) noexcept {
-    for (std::size_t j = m - 2 - from; j-- > 1;) back(j);
+  void substitute() noexcept {
+    const std::size_t nd = back_down_rows(), nu = back_up_rows();
+    const std::size_t both = std::min(nd, nu);
+    for (std::size_t s = 0; s < both; ++s) {
+      back_down(s);
+      back_up(s);
+    }
+    for (std::size_t s = both; s < nd; ++s) back_down(s);
+    for (std::size_t s = both; s < nu; ++s) back_up(s);
+    ends();
   }
 };
 
@@ -223,11 +324,12 @@ inline bool solves_cubic(Spline kind, std::size_t m) noexcept {
 }  // namespace
 
 void PiecewiseCubic::build_cubic(bool not_a_knot) {
-  CubicSolve s(t_, v_, m_, not_a_knot, b_.data(), c_.data(), d_.data());
-  s.forward_all(1);
-  s.start_back();
-  s.back_all(0);
-  s.finish();
+  const Passes ps = passes();
+  ps.secants(t_, v_, m_, b_.data());
+  TwoSidedSolve s(t_, m_, not_a_knot, b_.data(), c_.data(), d_.data());
+  s.eliminate();
+  s.substitute();
+  ps.coefficients(t_, m_, b_.data(), c_.data(), d_.data());
 }
 
 void PiecewiseCubic::build_pair(Spline kind, PiecewiseCubic& p, const double* pt, const double* pv,
@@ -246,28 +348,47 @@ void PiecewiseCubic::build_pair(Spline kind, PiecewiseCubic& p, const double* pt
     e->m_ = first ? pm : qm;
     e->reserve(e->m_);
   }
-  CubicSolve a(pt, pv, pm, nak, p.b_.data(), p.c_.data(), p.d_.data());
-  CubicSolve b(qt, qv, qm, nak, q.b_.data(), q.c_.data(), q.d_.data());
-  const std::size_t both = std::min(pm, qm);  // rows 1 .. both - 2 in both
-  std::size_t j = 1;
-  for (; j + 1 < both; ++j) {
-    a.forward(j);
-    b.forward(j);
+  const Passes ps = passes();
+  ps.secants(pt, pv, pm, p.b_.data());
+  ps.secants(qt, qv, qm, q.b_.data());
+  TwoSidedSolve a(pt, pm, nak, p.b_.data(), p.c_.data(), p.d_.data());
+  TwoSidedSolve b(qt, qm, nak, q.b_.data(), q.c_.data(), q.d_.data());
+  // The four elimination chains side by side (each system's arithmetic is that of a solve
+  // alone), then the leftovers of the longer ones.
+  a.start();
+  b.start();
+  const std::size_t a_nd = a.down_rows(), a_nu = a.up_rows();
+  const std::size_t b_nd = b.down_rows(), b_nu = b.up_rows();
+  const std::size_t all = std::min(std::min(a_nd, a_nu), std::min(b_nd, b_nu));
+  for (std::size_t s = 0; s < all; ++s) {
+    a.down(2 + s);
+    a.up(pm - 3 - s);
+    b.down(2 + s);
+    b.up(qm - 3 - s);
   }
-  a.forward_all(j);
-  b.forward_all(j);
-  a.start_back();
-  b.start_back();
-  // Back substitution: a's row pm - 3 - r next to b's row qm - 3 - r.
-  const std::size_t steps = both - 3;  // rows each has: m - 3
-  for (std::size_t r = 0; r < steps; ++r) {
-    a.back(pm - 3 - r);
-    b.back(qm - 3 - r);
+  for (std::size_t s = all; s < a_nd; ++s) a.down(2 + s);
+  for (std::size_t s = all; s < a_nu; ++s) a.up(pm - 3 - s);
+  for (std::size_t s = all; s < b_nd; ++s) b.down(2 + s);
+  for (std::size_t s = all; s < b_nu; ++s) b.up(qm - 3 - s);
+  a.middle();
+  b.middle();
+  const std::size_t abd = a.back_down_rows(), abu = a.back_up_rows();
+  const std::size_t bbd = b.back_down_rows(), bbu = b.back_up_rows();
+  const std::size_t back = std::min(std::min(abd, abu), std::min(bbd, bbu));
+  for (std::size_t s = 0; s < back; ++s) {
+    a.back_down(s);
+    a.back_up(s);
+    b.back_down(s);
+    b.back_up(s);
   }
-  a.back_all(steps);
-  b.back_all(steps);
-  a.finish();
-  b.finish();
+  for (std::size_t s = back; s < abd; ++s) a.back_down(s);
+  for (std::size_t s = back; s < abu; ++s) a.back_up(s);
+  for (std::size_t s = back; s < bbd; ++s) b.back_down(s);
+  for (std::size_t s = back; s < bbu; ++s) b.back_up(s);
+  a.ends();
+  b.ends();
+  ps.coefficients(pt, pm, p.b_.data(), p.c_.data(), p.d_.data());
+  ps.coefficients(qt, qm, q.b_.data(), q.c_.data(), q.d_.data());
 }
 
 void PiecewiseCubic::build_hermite_from_slopes() {

@@ -21,7 +21,7 @@ class PiecewiseCubic {
   /// knot arrays are referenced, not copied: they must outlive the evaluations.
   void build(Spline kind, const double* t, const double* v, std::size_t m);
   /// p.build(kind, pt, pv, pm) and q.build(kind, qt, qv, qm), with the two cubic solves
-  /// interleaved (bitwise the same result, faster).
+  /// interleaved (bitwise the same result as two build() calls, faster).
   static void build_pair(Spline kind, PiecewiseCubic& p, const double* pt, const double* pv,
                          std::size_t pm, PiecewiseCubic& q, const double* qt, const double* qv,
                          std::size_t qm);

@@ -7,8 +7,11 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
+// Private header of sift::hht, to switch the AVX2 kernels off and on.
+#include "../../hht/src/simd.hpp"
 #include "emd_signals.hpp"
 #include "sift/hht/emd.hpp"
 
@@ -72,6 +75,38 @@ TEST(EnsembleTest, BitwiseIdenticalForOneTwoAndFourThreads) {
     // A different seed changes the result: the noise really is drawn from the seed.
     o.seed = 100;
     EXPECT_NE(m.fn(x, o).imfs.col(0), d1.imfs.col(0)) << m.name;
+  }
+}
+
+TEST(EnsembleTest, ManyMembersOnThreeThreadsAndWithoutAvx2GiveTheSameBits) {
+  // More members than the scheduler's ring of states (three per thread), so that states are
+  // reused while other members are still running; progress stays on the calling thread, in
+  // order; the baseline (SSE2) kernels give the bits of the AVX2 ones.
+  const auto x = signal(700);
+  const bool had = sift::hht::detail::avx2_enabled();
+  for (const auto& m : kMethods) {
+    const auto caller = std::this_thread::get_id();
+    std::size_t last = 0;
+    bool in_order = true, on_caller = true;
+    EnsembleOptions o{.ensemble_size = 40, .seed = 5, .threads = 1};
+    const Decomposition d1 = m.fn(x, o);
+    o.threads = 3;
+    o.progress = [&](std::size_t done, std::size_t) {
+      in_order = in_order && done == last + 1;
+      last = done;
+      on_caller = on_caller && std::this_thread::get_id() == caller;
+    };
+    const Decomposition d3 = m.fn(x, o);
+    EXPECT_EQ(d1.imfs, d3.imfs) << m.name;
+    EXPECT_EQ(d1.residual, d3.residual) << m.name;
+    EXPECT_TRUE(in_order) << m.name;
+    EXPECT_TRUE(on_caller) << m.name;
+    sift::hht::detail::set_avx2_enabled(false);
+    o.progress = {};
+    const Decomposition ds = m.fn(x, o);
+    sift::hht::detail::set_avx2_enabled(had);
+    EXPECT_EQ(d1.imfs, ds.imfs) << m.name;
+    EXPECT_EQ(d1.residual, ds.residual) << m.name;
   }
 }
 
