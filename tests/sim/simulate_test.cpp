@@ -136,6 +136,8 @@ TEST(SimulateTest, SweepOutputsOnAnExactGrid) {
   // Balanced road load: the engine follows the prescribed speed on average.
   EXPECT_NEAR(r.omega(r.omega.rows() - 1, 0), 4500.0 * std::numbers::pi / 30.0, 5.0);
   EXPECT_TRUE(r.theta.allFinite() && r.accel.allFinite());
+  // The rows came from CVODE's Nordsieck vectors, checked against CVodeGetDky on the way.
+  EXPECT_EQ(r.stats.dense_fallbacks, 0);
   const Channels ch = channels(r);
   EXPECT_EQ(ch.names.front(), "time_s");
   EXPECT_EQ(ch.names[1], "theta_J1");

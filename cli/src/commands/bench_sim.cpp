@@ -64,6 +64,7 @@ void run(const Args& a, const sift::cli::Globals& g) {
                                  {"rhs_per_sim_s", static_cast<double>(r.stats.rhs_evals) * per_s},
                                  {"jac_per_sim_s", static_cast<double>(r.stats.jac_evals) * per_s},
                                  {"error_test_fails", r.stats.error_test_fails},
+                                 {"dense_fallbacks", r.stats.dense_fallbacks},
                                  {"repeat", a.repeat}};
   if (!g.quiet || a.json.empty()) {
     fmt::print(
@@ -74,6 +75,13 @@ void run(const Args& a, const sift::cli::Globals& g) {
         a.duration / best_cpu, static_cast<double>(r.stats.steps) * per_s,
         static_cast<double>(r.stats.rhs_evals) * per_s,
         static_cast<double>(r.stats.jac_evals) * per_s);
+    if (r.stats.dense_fallbacks > 0) {
+      fmt::print(
+          "  note: the dense output from CVODE's Nordsieck vectors disagreed with CVodeGetDky "
+          "and was switched off ({} times): this SUNDIALS differs from the one Sift was written "
+          "against; the figures above are slower than they need be\n",
+          r.stats.dense_fallbacks);
+    }
   }
   if (a.json == "-") {
     fmt::print("{}\n", record.dump(2));
