@@ -9,6 +9,7 @@
 // direct-quadrature phase near every extremum (docs/conventions-hht.md).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "instantaneous_detail.hpp"
@@ -47,6 +48,21 @@ CriticalPoint refine(std::span<const double> x, std::size_t i, int quarter) {
   return p;
 }
 
+// The most a vertex may rise above its sample for a cosine whose period is the spacing to the
+// nearest extremum of the same kind: the vertex lies within half a sample, so |A| <= |y0| /
+// cos(w / 2) with w = 2 pi / period. A margin of 1.5 in w allows for a chirp's changing period.
+// Next to an amplitude step a three-sample fit is not that cosine (it reads a period of a few
+// samples and can add 15 %); normalisation passes would then divide by the excess again and
+// again, so such a vertex keeps its sample instead.
+double vertex_limit(const std::vector<double>& pos, std::size_t j) {
+  double period = std::numeric_limits<double>::infinity();
+  if (j > 0) period = pos[j] - pos[j - 1];
+  if (j + 1 < pos.size()) period = std::min(period, pos[j + 1] - pos[j]);
+  if (!std::isfinite(period)) return 2.0;  // a lone extremum of its kind: refine's own bound
+  const double half_w = std::min(0.75 * 2.0 * std::numbers::pi / period, std::numbers::pi / 3.0);
+  return 1.0 / std::cos(half_w);
+}
+
 void add_refined(std::span<const double> x, const std::vector<double>& pos,
                  const std::vector<double>& val, int quarter, std::vector<CriticalPoint>& out) {
   for (std::size_t j = 0; j < pos.size(); ++j) {
@@ -54,7 +70,12 @@ void add_refined(std::span<const double> x, const std::vector<double>& pos,
     const auto i = static_cast<std::size_t>(p);
     if (static_cast<double>(i) == p && i > 0 && i + 1 < x.size() && x[i - 1] != x[i] &&
         x[i + 1] != x[i]) {
-      out.push_back(refine(x, i, quarter));
+      const CriticalPoint r = refine(x, i, quarter);
+      if (std::abs(r.value) <= vertex_limit(pos, j) * std::abs(x[i])) {
+        out.push_back(r);
+      } else {
+        out.push_back({p, quarter, x[i]});
+      }
     } else {
       out.push_back({p, quarter, val[j]});  // plateau middle
     }
@@ -149,7 +170,19 @@ void abs_envelope(std::span<const double> x, const std::vector<CriticalPoint>& e
   std::vector<double> query(n);
   for (std::size_t i = 0; i < n; ++i) query[i] = static_cast<double>(i);
   out = interpolate(kind, t, v, query);
-  for (double& e : out) e = std::max(e, floor);
+  // Between two knots the envelope is held at or below the larger of their values. A cubic
+  // spline next to a sharp drop (an amplitude step) overshoots there; the normalisation divides
+  // by that overshoot, the next pass finds the same knots and overshoots again, and over ten
+  // passes the amplitude compounds by 3^10. Clamped, the envelope is bounded by its extrema,
+  // as an envelope should be, and each pass leaves the extrema at 1.
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double q = static_cast<double>(i);
+    while (j + 2 < t.size() && t[j + 1] <= q) ++j;
+    if (t.size() >= 2 && q >= t[j] && q <= t[j + 1])
+      out[i] = std::min(out[i], std::max(v[j], v[j + 1]));
+    out[i] = std::max(out[i], floor);
+  }
 }
 
 }  // namespace sift::hht::detail

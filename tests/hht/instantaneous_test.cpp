@@ -243,15 +243,24 @@ TEST(InstantaneousTest, NormalisedAmplitudeStaysBoundedOnASlowImf) {
   }
 }
 
-// KNOWN DEFECT (reported to the lead, not yet fixed): a tone that drops by 1e9 at one sample
-// gives an NHT/DQ amplitude of 3e5 ten samples before the step (the normalisation passes
-// compound there). Enable once fixed.
-TEST(InstantaneousTest, DISABLED_NormalisedAmplitudeStaysBoundedAtAnAmplitudeStep) {
+TEST(InstantaneousTest, NormalisedAmplitudeStaysBoundedAtAnAmplitudeStep) {
+  // A tone that drops by 1e9 at one sample. The cubic envelope overshoots beside the drop and
+  // the three-sample vertex fit reads the step as a short period; before both were bounded the
+  // passes compounded and the amplitude reached 3e5 ten samples before the step. Measured now:
+  // at most 1.25 (true 1), the same after 10 or 100 passes (they converge in 6). The spline's
+  // ringing still reaches back from the step, decaying about 12-fold a period: within 1 % from
+  // 3 periods before it, 6e-4 from 4 periods.
   auto x = sift::test::tone(kN, kFs, 25.0);
   for (std::size_t i = kN / 2; i < kN; ++i) x[i] *= 1e-9;
   for (FrequencyMethod m : {FrequencyMethod::nht, FrequencyMethod::dq}) {
-    const auto t = instantaneous(x, options(m));
-    for (std::size_t i = 0; i < kN; ++i) ASSERT_LE(t.amplitude[i], 2.0) << i;
+    for (unsigned passes : {10u, 100u}) {
+      auto o = options(m);
+      o.normalisation_iterations = passes;
+      const auto t = instantaneous(x, o);
+      for (std::size_t i = 0; i < kN; ++i) ASSERT_LE(t.amplitude[i], 1.3) << i;
+      // Four periods (160 samples) and more before the step the amplitude is the tone's.
+      for (std::size_t i = 100; i < kN / 2 - 160; ++i) ASSERT_NEAR(t.amplitude[i], 1.0, 1e-2) << i;
+    }
   }
 }
 
