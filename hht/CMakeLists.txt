@@ -10,3 +10,6 @@ target_compile_features(sift_hht PUBLIC cxx_std_20)
 target_link_libraries(sift_hht PUBLIC sift::fft Eigen3::Eigen
                                PRIVATE OpenMP::OpenMP_CXX)
 sift_target_warnings(sift_hht)
+# No contraction of a * b + c into FMA, even where a clone's target (AVX-512) or the user's
+# -march has FMA: every kernel path then gives the same bits (docs/performance.md).
+target_compile_options(sift_hht PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)

@@ -5,14 +5,35 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <stdexcept>
 #include <string>
 
 #include "core/command.hpp"
 #include "core/errors.hpp"
 
+namespace {
+
+// Freed memory stays with the process. sift runs one job and exits, and its jobs allocate and
+// free signal-sized buffers over and over (benchmarks, ensembles, the study): with glibc's
+// defaults every buffer over 128 kB is a fresh mmap, whose pages fault in (and are zeroed)
+// again each time, which cost half the time of an EMD of 1e4 samples on a machine with
+// expensive page faults (docs/performance.md). Buffers over 32 MB (glibc's ceiling) are still
+// mapped afresh.
+void keep_freed_memory() noexcept {
+#if defined(__GLIBC__)
+  (void)mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  (void)mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace sift::cli;
+  keep_freed_memory();
   Globals globals;
   for (int i = 0; i < argc; ++i) {
     if (i > 0) globals.command_line += ' ';

@@ -46,7 +46,11 @@ void finish_std(double* out, const double* acc2, const double* mean, std::size_t
 namespace {
 
 struct Member {
-  Member(std::size_t n, const EmdOptions& o) : ws(n, o), y(n), residual(n) {}
+  // The IMF buffer is reserved whole: grown IMF by IMF it would be reallocated five times,
+  // each time into fresh pages (31 n doubles first-touched per slot instead of kcap n).
+  Member(std::size_t n, std::size_t kcap, const EmdOptions& o) : ws(n, o), y(n), residual(n) {
+    imfs.reserve(n * kcap);
+  }
   detail::Workspace ws;
   std::vector<double> y;
   std::vector<double> imfs;
@@ -74,7 +78,7 @@ Decomposition eemd(std::span<const double> x, const EnsembleOptions& opts) {
   std::vector<std::size_t> stop_votes(4, 0);
 
   detail::ordered_ensemble<Member>(
-      members, opts.threads, [&] { return Member(n, opts.emd); },
+      members, opts.threads, [&] { return Member(n, kcap, opts.emd); },
       [&](std::size_t i, Member& m) {
         if (beta > 0.0) {
           detail::Rng rng(opts.seed, i);

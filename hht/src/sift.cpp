@@ -229,6 +229,50 @@ __attribute__((target("avx2"))) void eval_block_avx2(const PiecewiseCubic& p, st
   seg = j;
 }
 
+// The same kernel on 8-wide AVX-512 vectors: a segment's first 8 samples are one vector
+// (the short segments of the first IMFs are most of the envelope work), then 8 at a time.
+// Slack and bits as for the AVX2 version.
+template <bool kMean>
+__attribute__((target("avx512f"))) void eval_block_avx512(const PiecewiseCubic& p, std::size_t& seg,
+                                                          std::ptrdiff_t b0, std::ptrdiff_t b1,
+                                                          double* buf, const double* u,
+                                                          const double* h) noexcept {
+  const double *pt = p.t(), *pa = p.a(), *pb = p.b(), *pc = p.c(), *pd = p.d();
+  const std::size_t segs = p.segments();
+  std::size_t j = seg;
+  const __m512d eight = _mm512_set1_pd(8.0), half = _mm512_set1_pd(0.5);
+  const __m512d ramp = _mm512_set_pd(7.0, 6.0, 5.0, 4.0, 3.0, 2.0, 1.0, 0.0);
+  std::ptrdiff_t i = b0;
+  for (;;) {
+    const std::ptrdiff_t end = segment_end(pt, j + 1, segs);
+    const std::ptrdiff_t lim = std::min(end, b1);
+    std::ptrdiff_t o = i - b0;
+    const __m512d t = _mm512_set1_pd(pt[j]), a = _mm512_set1_pd(pa[j]), b = _mm512_set1_pd(pb[j]),
+                  c = _mm512_set1_pd(pc[j]), d = _mm512_set1_pd(pd[j]);
+    __m512d x = _mm512_add_pd(_mm512_set1_pd(static_cast<double>(i)), ramp);
+    do {
+      const __m512d s = _mm512_sub_pd(x, t);
+      const __m512d y = _mm512_add_pd(
+          a, _mm512_mul_pd(
+                 s, _mm512_add_pd(b, _mm512_mul_pd(s, _mm512_add_pd(c, _mm512_mul_pd(s, d))))));
+      if constexpr (kMean) {
+        const __m512d mean = _mm512_mul_pd(half, _mm512_add_pd(_mm512_loadu_pd(u + o), y));
+        _mm512_storeu_pd(buf + o, _mm512_sub_pd(_mm512_loadu_pd(h + o), mean));
+      } else {
+        _mm512_storeu_pd(buf + o, y);
+      }
+      x = _mm512_add_pd(x, eight);
+      o += 8;
+      i += 8;
+    } while (i < lim);
+    if (end > b1) break;
+    i = end;
+    ++j;
+    if (i >= b1) break;
+  }
+  seg = j;
+}
+
 __attribute__((target("avx2"))) void combine_plain_avx2(const double* u, const double* l,
                                                         const double* h, double* out,
                                                         std::size_t len) noexcept {
@@ -256,6 +300,9 @@ struct Kernels {
 
 Kernels kernels() noexcept {
 #if SIFT_HHT_X86_DISPATCH
+  if (avx512_enabled()) {
+    return {&eval_block_avx512<false>, &eval_block_avx512<true>, &combine_plain_avx2};
+  }
   if (avx2_enabled()) return {&eval_block_avx2<false>, &eval_block_avx2<true>, &combine_plain_avx2};
 #endif
   return {};

@@ -187,8 +187,11 @@ TEST(SiftKernelTest, FusedPassEqualsSampleBySampleEnvelopes) {
   EXPECT_GT(checked, 1000);
 }
 
-TEST(SiftKernelTest, Avx2AndBaselineKernelsGiveTheSameBits) {
-  const bool had = d::avx2_enabled();
+TEST(SiftKernelTest, Avx512Avx2AndBaselineKernelsGiveTheSameBits) {
+  // Each path the CPU has against the SSE2 baseline: AVX2 alone, then AVX2 with the AVX-512
+  // envelope clone (on a CPU without them the switches stay off and the paths coincide).
+  const bool had2 = d::avx2_enabled();
+  const bool had512 = d::set_avx512_enabled(true);
   for (std::size_t n : {100U, 1000U, 5000U}) {
     for (int kind = 0; kind < 4; ++kind) {
       const auto x = kernel_signal(n, kind, 11);
@@ -197,20 +200,24 @@ TEST(SiftKernelTest, Avx2AndBaselineKernelsGiveTheSameBits) {
         const EmdOptions o{.sifting = {.rule = rule}};
         d::set_avx2_enabled(false);
         const auto a = sift::hht::emd(x, o);
-        d::set_avx2_enabled(true);
-        const auto b = sift::hht::emd(x, o);
-        EXPECT_EQ(a.imfs, b.imfs);
-        EXPECT_EQ(a.residual, b.residual);
-        ASSERT_EQ(a.stats.size(), b.stats.size());
-        for (std::size_t k = 0; k < a.stats.size(); ++k) {
-          EXPECT_EQ(a.stats[k].siftings, b.stats[k].siftings);
-          EXPECT_EQ(a.stats[k].maxima, b.stats[k].maxima);
-          EXPECT_EQ(a.stats[k].zero_crossings, b.stats[k].zero_crossings);
+        for (bool wide : {false, true}) {
+          d::set_avx2_enabled(true);
+          d::set_avx512_enabled(wide);
+          const auto b = sift::hht::emd(x, o);
+          EXPECT_EQ(a.imfs, b.imfs) << "avx512 " << wide;
+          EXPECT_EQ(a.residual, b.residual);
+          ASSERT_EQ(a.stats.size(), b.stats.size());
+          for (std::size_t k = 0; k < a.stats.size(); ++k) {
+            EXPECT_EQ(a.stats[k].siftings, b.stats[k].siftings);
+            EXPECT_EQ(a.stats[k].maxima, b.stats[k].maxima);
+            EXPECT_EQ(a.stats[k].zero_crossings, b.stats[k].zero_crossings);
+          }
         }
       }
     }
   }
-  d::set_avx2_enabled(had);
+  d::set_avx2_enabled(had2);
+  d::set_avx512_enabled(had512);
 }
 
 TEST(SiftKernelTest, DiagnosticsMatchTheGramMatrix) {
