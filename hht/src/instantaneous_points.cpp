@@ -175,12 +175,14 @@ void abs_envelope(std::span<const double> x, const std::vector<CriticalPoint>& e
   // by that overshoot, the next pass finds the same knots and overshoots again, and over ten
   // passes the amplitude compounds by 3^10. Clamped, the envelope is bounded by its extrema,
   // as an envelope should be, and each pass leaves the extrema at 1.
+  const bool clamp = t.size() >= 2;
   std::size_t j = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double q = static_cast<double>(i);
-    while (j + 2 < t.size() && t[j + 1] <= q) ++j;
-    if (t.size() >= 2 && q >= t[j] && q <= t[j + 1])
-      out[i] = std::min(out[i], std::max(v[j], v[j + 1]));
+    if (clamp) {
+      while (j + 2 < t.size() && t[j + 1] <= q) ++j;
+      if (q >= t[j] && q <= t[j + 1]) out[i] = std::min(out[i], std::max(v[j], v[j + 1]));
+    }
     out[i] = std::max(out[i], floor);
   }
 }

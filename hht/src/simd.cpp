@@ -6,46 +6,44 @@
 namespace sift::hht::detail {
 namespace {
 
-bool cpu_avx2() noexcept {
+// One instruction-set switch: on where the CPU has the set, unless a test switched it off.
+class IsaSwitch {
+ public:
+  explicit IsaSwitch(bool cpu) noexcept : cpu_(cpu), on_(cpu) {}
+  [[nodiscard]] bool on() const noexcept { return on_.load(std::memory_order_relaxed); }
+  bool set(bool want) noexcept { return on_.exchange(want && cpu_, std::memory_order_relaxed); }
+
+ private:
+  bool cpu_;
+  std::atomic<bool> on_;
+};
+
 #if SIFT_HHT_X86_DISPATCH
-  return __builtin_cpu_supports("avx2") != 0;
+#define SIFT_HHT_CPU_HAS(isa) (__builtin_cpu_supports(isa) != 0)
 #else
-  return false;
+#define SIFT_HHT_CPU_HAS(isa) false
 #endif
+
+IsaSwitch& avx2() noexcept {
+  static IsaSwitch s{SIFT_HHT_CPU_HAS("avx2")};
+  return s;
 }
 
-std::atomic<bool>& flag() noexcept {
-  static std::atomic<bool> on{cpu_avx2()};
-  return on;
+IsaSwitch& avx512() noexcept {
+  static IsaSwitch s{SIFT_HHT_CPU_HAS("avx512f")};
+  return s;
 }
 
-bool cpu_avx512() noexcept {
-#if SIFT_HHT_X86_DISPATCH
-  return __builtin_cpu_supports("avx512f") != 0;
-#else
-  return false;
-#endif
-}
-
-std::atomic<bool>& flag512() noexcept {
-  static std::atomic<bool> on{cpu_avx512()};
-  return on;
-}
+#undef SIFT_HHT_CPU_HAS
 
 }  // namespace
 
-bool avx2_enabled() noexcept { return flag().load(std::memory_order_relaxed); }
+bool avx2_enabled() noexcept { return avx2().on(); }
 
-bool set_avx2_enabled(bool on) noexcept {
-  return flag().exchange(on && cpu_avx2(), std::memory_order_relaxed);
-}
+bool set_avx2_enabled(bool on) noexcept { return avx2().set(on); }
 
-bool avx512_enabled() noexcept {
-  return flag512().load(std::memory_order_relaxed) && avx2_enabled();
-}
+bool avx512_enabled() noexcept { return avx512().on() && avx2_enabled(); }
 
-bool set_avx512_enabled(bool on) noexcept {
-  return flag512().exchange(on && cpu_avx512(), std::memory_order_relaxed);
-}
+bool set_avx512_enabled(bool on) noexcept { return avx512().set(on); }
 
 }  // namespace sift::hht::detail
