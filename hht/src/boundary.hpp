@@ -30,9 +30,15 @@ struct KnotBuffer {
   return static_cast<std::size_t>(mirror_extrema) + 2;
 }
 
-/// Adds the end knots to both envelopes of x[0..n), whose interior maxima (nmax >= 1) and
-/// minima (nmin >= 1) are already in `upper` and `lower`; sets first/count of both.
-void add_boundary(const double* x, std::size_t n, Boundary mode, unsigned mirror_extrema,
-                  KnotBuffer& upper, std::size_t nmax, KnotBuffer& lower, std::size_t nmin);
+/// Adds the end knots to both envelopes of x[0..n), whose interior maxima and minima are
+/// already in `upper` and `lower`; sets first/count of both. Needs nmax >= 1 and nmin >= 1,
+/// except under linear_extrapolation (any counts) and reflect_extrema (>= 2 of each).
+/// `convention` picks the tool's behaviour where too few extrema are left to mirror
+/// (Boundary::mirror): Sift and libeemd mirror what there is, PyEMD mirrors about the end
+/// sample instead, and emd.m fails. Returns false when the envelopes cannot be built (emd.m's
+/// error, which ends the sifting of that IMF).
+bool add_boundary(const double* x, std::size_t n, Boundary mode, unsigned mirror_extrema,
+                  Convention convention, KnotBuffer& upper, std::size_t nmax, KnotBuffer& lower,
+                  std::size_t nmin);
 
 }  // namespace sift::hht::detail

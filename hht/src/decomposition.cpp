@@ -23,6 +23,10 @@ std::string_view to_string(SiftStop s) noexcept {
       return "max_siftings";
     case SiftStop::few_extrema:
       return "few_extrema";
+    case SiftStop::fix_h:
+      return "fix_h";
+    case SiftStop::pyemd:
+      return "pyemd";
   }
   return "unknown";
 }
@@ -37,6 +41,8 @@ std::string_view to_string(DecompositionStop s) noexcept {
       return "few_extrema";
     case DecompositionStop::energy_ratio:
       return "energy_ratio";
+    case DecompositionStop::small_residue:
+      return "small_residue";
   }
   return "unknown";
 }

@@ -75,7 +75,7 @@ Decomposition eemd(std::span<const double> x, const EnsembleOptions& opts) {
   std::vector<double> acc(n * kcap, 0.0);
   std::vector<double> acc2(opts.ensemble_std ? n * kcap : 0, 0.0);
   std::vector<detail::StatsVote> votes(kcap);
-  std::vector<std::size_t> stop_votes(4, 0);
+  std::vector<std::size_t> stop_votes(kDecompositionStopCount, 0);
 
   detail::ordered_ensemble<Member>(
       members, opts.threads, [&] { return Member(n, kcap, opts.emd); },

@@ -128,7 +128,7 @@ class StatsVote {
 
  private:
   unsigned siftings_ = 0;
-  std::array<std::size_t, 6> votes_{};
+  std::array<std::size_t, kSiftStopCount> votes_{};
   bool converged_ = true;
 };
 

@@ -112,33 +112,83 @@ inline void emit(std::uint64_t bits, std::size_t base, const double* x, double* 
 
 }  // namespace
 
-ExtremaCounts find_extrema_general(const double* x, std::size_t n, const ExtremaOut* out) noexcept {
+namespace {
+
+// Where the flat run x[first..last] (first < last, or a single sample) between a rise and a
+// fall puts its extremum, under `rule`; < 0 means the run is no extremum.
+inline double run_extremum(ExtremaRule rule, std::size_t first, std::size_t last,
+                           bool pyemd_skip) noexcept {
+  if (first == last) return static_cast<double>(first);
+  switch (rule) {
+    case ExtremaRule::sift:
+      return 0.5 * static_cast<double>(first + last);
+    case ExtremaRule::emdm:
+      return static_cast<double>((first + last + 1) / 2);
+    case ExtremaRule::pyemd: {
+      if (pyemd_skip) return -1.0;
+      const std::size_t s = first + last;
+      const std::size_t h = s / 2;
+      return static_cast<double>(s % 2 == 0 || h % 2 == 0 ? h : h + 1);  // half to even
+    }
+    case ExtremaRule::strict:
+      return -1.0;
+  }
+  return -1.0;
+}
+
+}  // namespace
+
+ExtremaCounts find_extrema_general(const double* x, std::size_t n, const ExtremaOut* out,
+                                   ExtremaRule rule) noexcept {
   ExtremaCounts c;
   if (n == 0) return c;
+  const bool tool_zeros = rule == ExtremaRule::emdm || rule == ExtremaRule::pyemd;
   int last = 0;         // sign of the last non-zero difference
   std::size_t run = 0;  // first index of the current flat run
+  bool seen_run = false;  // a flat run (equal neighbours) was already met (PyEMD's debs[0])
+  bool skip_run = false;  // the current flat run is PyEMD's ignored first one
+  // PyEMD judges a flat run that starts at sample 0 by d[-1], the last difference.
+  if (rule == ExtremaRule::pyemd && n >= 3 && x[1] == x[0]) {
+    last = sign_of(x[n - 1] - x[n - 2]);
+  }
   int zsign = sign_of(x[0]);
+  if (tool_zeros && x[0] == 0.0) ++c.zero_crossings;
   for (std::size_t i = 1; i < n; ++i) {
     const int s = sign_of(x[i] - x[i - 1]);
+    if (s == 0 && run + 1 == i) {
+      // a flat run starts at i - 1
+      skip_run = rule == ExtremaRule::pyemd && !seen_run && i - 1 == 1;
+      seen_run = true;
+    }
     const bool turn = (s != 0) & (s == -last);
-    if (turn && out != nullptr) {
-      const double pos = 0.5 * static_cast<double>(run + i - 1);
-      const double val = x[i - 1];
-      if (last > 0) {
-        out->max_t[c.maxima] = pos;
-        out->max_v[c.maxima] = val;
-      } else {
-        out->min_t[c.minima] = pos;
-        out->min_v[c.minima] = val;
+    if (turn) {
+      const double pos = run_extremum(rule, run, i - 1, skip_run);
+      if (pos >= 0.0) {
+        if (out != nullptr) {
+          const double val = x[i - 1];
+          if (last > 0) {
+            out->max_t[c.maxima] = pos;
+            out->max_v[c.maxima] = val;
+          } else {
+            out->min_t[c.minima] = pos;
+            out->min_v[c.minima] = val;
+          }
+        }
+        c.maxima += static_cast<std::size_t>(last > 0);
+        c.minima += static_cast<std::size_t>(last < 0);
       }
     }
-    c.maxima += static_cast<std::size_t>(turn & (last > 0));
-    c.minima += static_cast<std::size_t>(turn & (last < 0));
     run = s != 0 ? i : run;
     last = s != 0 ? s : last;
-    const int zs = sign_of(x[i]);
-    c.zero_crossings += static_cast<std::size_t>((zs != 0) & (zs == -zsign));
-    zsign = zs != 0 ? zs : zsign;
+    if (tool_zeros) {
+      // emd.m / PyEMD: x[i-1] x[i] < 0, and one per run of exact zeros.
+      c.zero_crossings += static_cast<std::size_t>(x[i - 1] * x[i] < 0.0);
+      c.zero_crossings += static_cast<std::size_t>(x[i] == 0.0 && x[i - 1] != 0.0);
+    } else {
+      const int zs = sign_of(x[i]);
+      c.zero_crossings += static_cast<std::size_t>((zs != 0) & (zs == -zsign));
+      zsign = zs != 0 ? zs : zsign;
+    }
   }
   return c;
 }
@@ -172,7 +222,7 @@ void ExtremaScanner::feed(const double* x, std::size_t avail) noexcept {
 
 ExtremaCounts ExtremaScanner::finish(const double* x) noexcept {
   const std::size_t n = n_;
-  if (n < 3) return find_extrema_general(x, n, out_);
+  if (n < 3) return find_extrema_general(x, n, out_, rule_);
   feed(x, n);
   // The last, partial word: samples w0 .. n - 1 (1 to 64 of them), differences w0 .. n - 2.
   const std::size_t w0 = next_;
@@ -189,7 +239,7 @@ ExtremaCounts ExtremaScanner::finish(const double* x) noexcept {
       special_ |= d == 0.0;
     }
   }
-  if (special_) return find_extrema_general(x, n, out_);
+  if (special_) return find_extrema_general(x, n, out_, rule_);
   if (w0 == 0) prev_s_ = s & 1U;
   const std::uint64_t maxb = ((p << 1) | prev_p_) & fall;
   const std::uint64_t minb = ((fall << 1) | prev_n_) & p;
@@ -206,13 +256,14 @@ ExtremaCounts ExtremaScanner::finish(const double* x) noexcept {
   return c_;
 }
 
-ExtremaCounts find_extrema(const double* x, std::size_t n, const ExtremaOut& out) noexcept {
-  ExtremaScanner s(n, &out);
+ExtremaCounts find_extrema(const double* x, std::size_t n, const ExtremaOut& out,
+                           ExtremaRule rule) noexcept {
+  ExtremaScanner s(n, &out, rule);
   return s.finish(x);
 }
 
-ExtremaCounts count_extrema(const double* x, std::size_t n) noexcept {
-  ExtremaScanner s(n, nullptr);
+ExtremaCounts count_extrema(const double* x, std::size_t n, ExtremaRule rule) noexcept {
+  ExtremaScanner s(n, nullptr, rule);
   return s.finish(x);
 }
 

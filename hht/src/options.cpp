@@ -33,15 +33,24 @@ void SiftingOptions::validate() const {
     fail(kType, "sifting.theta2", theta2, "[theta1, inf)");
   }
   if (!(alpha >= 0.0 && alpha <= 1.0)) fail(kType, "sifting.alpha", alpha, "[0, 1]");
+  if (!(svar_threshold > 0.0) || !std::isfinite(svar_threshold)) {
+    fail(kType, "sifting.svar_threshold", svar_threshold, "(0, inf)");
+  }
+  if (!(energy_ratio_threshold > 0.0) || !std::isfinite(energy_ratio_threshold)) {
+    fail(kType, "sifting.energy_ratio_threshold", energy_ratio_threshold, "(0, inf)");
+  }
   if (max_siftings < 1) fail(kType, "sifting.max_siftings", max_siftings, "[1, inf)");
   switch (rule) {
     case StopRule::fixed:
     case StopRule::s_number:
+    case StopRule::fix_h:
     case StopRule::cauchy_sd:
     case StopRule::rilling:
+    case StopRule::pyemd:
       return;
   }
-  fail(kType, "sifting.rule", static_cast<int>(rule), "{fixed, s_number, cauchy_sd, rilling}");
+  fail(kType, "sifting.rule", static_cast<int>(rule),
+       "{fixed, s_number, fix_h, cauchy_sd, rilling, pyemd}");
 }
 
 void EmdOptions::validate() const {
@@ -52,6 +61,26 @@ void EmdOptions::validate() const {
   }
   if (!(max_energy_ratio_db >= 0.0) || !std::isfinite(max_energy_ratio_db)) {
     fail(kType, "max_energy_ratio_db", max_energy_ratio_db, "[0, inf)");
+  }
+  if (!(amplitude_floor >= 0.0 && amplitude_floor < 1.0)) {
+    fail(kType, "amplitude_floor", amplitude_floor, "[0, 1)");
+  }
+  if (!(range_threshold >= 0.0) || !std::isfinite(range_threshold)) {
+    fail(kType, "range_threshold", range_threshold, "[0, inf)");
+  }
+  if (!(total_power_threshold >= 0.0) || !std::isfinite(total_power_threshold)) {
+    fail(kType, "total_power_threshold", total_power_threshold, "[0, inf)");
+  }
+  switch (convention) {
+    case Convention::sift:
+    case Convention::emdm:
+    case Convention::pyemd:
+    case Convention::libeemd:
+    case Convention::emd_package:
+      break;
+    default:
+      fail(kType, "convention", static_cast<int>(convention),
+           "{sift, emdm, pyemd, libeemd, emd_package}");
   }
   switch (spline) {
     case Spline::not_a_knot:
@@ -67,10 +96,11 @@ void EmdOptions::validate() const {
     case Boundary::linear_extrapolation:
     case Boundary::none:
     case Boundary::antisymmetric:
+    case Boundary::reflect_extrema:
       break;
     default:
       fail(kType, "boundary", static_cast<int>(boundary),
-           "{mirror, linear_extrapolation, none, antisymmetric}");
+           "{mirror, linear_extrapolation, none, antisymmetric, reflect_extrema}");
   }
 }
 

@@ -10,8 +10,8 @@
 namespace sift::hht {
 namespace {
 
-constexpr std::array<std::string_view, 5> kNames = {"default", "rilling", "pyemd", "libeemd",
-                                                    "matlab"};
+constexpr std::array<std::string_view, 6> kNames = {"default", "rilling", "pyemd", "libeemd",
+                                                    "emd",     "matlab"};
 
 }  // namespace
 
@@ -21,8 +21,9 @@ EmdOptions preset(std::string_view name) {
   EmdOptions o;
   if (name == "default") return o;
   if (name == "rilling") {
-    // emd.m (Rilling, Flandrin & Goncalves 2003): stop [0.05, 0.5, 0.05], MAXITERATIONS 2000,
-    // MAXMODES Inf, NBSYM 2, INTERP 'spline' (not-a-knot).
+    // emd.m (G. Rilling, 3.2007) with its defaults: stop [0.05, 0.5, 0.05] with
+    // |zeros - extrema| <= 1, MAXITERATIONS 2000, MAXMODES 0 (none), NBSYM 2, INTERP 'spline',
+    // "too small amplitude" below 1e-10 max|x|.
     o.max_imfs = kUnlimitedImfs;
     o.sifting = {.rule = StopRule::rilling,
                  .theta1 = 0.05,
@@ -32,26 +33,50 @@ EmdOptions preset(std::string_view name) {
     o.spline = Spline::not_a_knot;
     o.boundary = Boundary::mirror;
     o.mirror_extrema = 2;
+    o.amplitude_floor = 1e-10;
+    o.convention = Convention::emdm;
     return o;
   }
   if (name == "pyemd") {
-    // PyEMD EMD(): spline_kind 'cubic' (scipy interp1d cubic, not-a-knot), nbsym 2 with the
-    // emd.m mirror rule, 'simple' extrema, MAX_ITERATION 1000, Cauchy-type test std_thr 0.2,
-    // max_imf -1 (no cap).
+    // PyEMD 1.10.2 EMD() with every default: spline_kind 'cubic' (scipy CubicSpline, three
+    // knots natural), nbsym 2, extrema 'simple', check_imf with svar_thr 0.001, std_thr 0.2,
+    // energy_ratio_thr 0.2 and |extrema - zero crossings| < 2, MAX_ITERATION 1000 (at most 999
+    // siftings), end_condition range_thr 0.001 and total_power_thr 0.005, max_imf -1.
     o.max_imfs = kUnlimitedImfs;
-    o.sifting = {.rule = StopRule::cauchy_sd, .sd_threshold = 0.2, .max_siftings = 1000};
+    o.sifting = {.rule = StopRule::pyemd,
+                 .sd_threshold = 0.2,
+                 .svar_threshold = 0.001,
+                 .energy_ratio_threshold = 0.2,
+                 .max_siftings = 999};
     o.spline = Spline::not_a_knot;
     o.boundary = Boundary::mirror;
     o.mirror_extrema = 2;
+    o.range_threshold = 0.001;
+    o.total_power_threshold = 0.005;
+    o.convention = Convention::pyemd;
     return o;
   }
   if (name == "libeemd") {
-    // libeemd: S-number 4, num_siftings 50, own not-a-knot spline, end points by linear
-    // extrapolation clipped by the end sample, emd_num_imfs = floor(log2 n) components.
+    // libeemd 1.4.1 emd() with pyeemd's defaults: S-number 4 (stable counts, then an IMF),
+    // num_siftings 50, end samples as knots with linear extrapolation, floor(log2 n) rows.
     o.max_imfs = 0;
     o.sifting = {.rule = StopRule::s_number, .s_number = 4, .max_siftings = 50};
     o.spline = Spline::not_a_knot;
     o.boundary = Boundary::linear_extrapolation;
+    o.convention = Convention::libeemd;
+    return o;
+  }
+  if (name == "emd") {
+    // The emd package 0.4 (A. J. Quinn), emd.sift.sift with every default: sd stop 0.1,
+    // max_iters 1000, splrep envelopes (not-a-knot) over get_padded_extrema (pad_width 2,
+    // reflected positions, repeated values), strict extrema, sift_thresh 1e-8, the trend as
+    // the last IMF.
+    o.max_imfs = kUnlimitedImfs;
+    o.sifting = {.rule = StopRule::cauchy_sd, .sd_threshold = 0.1, .max_siftings = 1000};
+    o.spline = Spline::not_a_knot;
+    o.boundary = Boundary::reflect_extrema;
+    o.total_power_threshold = 1e-8;
+    o.convention = Convention::emd_package;
     return o;
   }
   if (name == "matlab") {

@@ -27,7 +27,8 @@
 
 namespace sift::hht::detail {
 
-Workspace::Workspace(std::size_t len, const EmdOptions& opts) : n(len), h0(len) {
+Workspace::Workspace(std::size_t len, const EmdOptions& opts)
+    : n(len), rule(extrema_rule(opts.convention)), h0(len) {
   const std::size_t room = boundary_room(opts.mirror_extrema);
   for (int p = 0; p < 2; ++p) {
     upper[p].reserve(n, room);
@@ -42,30 +43,47 @@ Workspace::Workspace(std::size_t len, const EmdOptions& opts) : n(len), h0(len) 
 
 namespace {
 
-enum class PassKind { plain, sd, rilling };
+enum class PassKind { plain, sd, rilling, pyemd };
 
 struct PassOut {
-  double mean2 = 0.0;  // sum of mean^2
-  double h2 = 0.0;     // sum of h^2 before the subtraction
+  double d2 = 0.0;    // sum of (h_new - h)^2 (sd: h - h_new, the same squares)
+  double h2 = 0.0;    // sum of h^2 before the subtraction
+  double new2 = 0.0;  // sum of h_new^2 (pyemd)
+  double q2 = 0.0;    // sum of ((h_new - h) / h_new)^2 (pyemd)
+  double hmax = -std::numeric_limits<double>::infinity();  // of h (pyemd)
+  double hmin = std::numeric_limits<double>::infinity();
   std::size_t over1 = 0;
   std::size_t over2 = 0;
 };
 
 // Per-sample work of the pass for the rules that accumulate (kept scalar and in sample order,
-// so that the sums are those of a plain loop).
+// so that the sums are those of a plain loop). Each rule's quantities are computed as its tool
+// writes them: emd.m's |mean| / amplitude, PyEMD's imf_new - imf_old, emd 0.4's
+// proto - (proto - mean).
 template <PassKind kKind>
 inline void pass_sample(PassOut& o, double u, double l, double hv, double* out_i, double theta1,
                         double theta2) noexcept {
   const double mean = 0.5 * (u + l);
-  *out_i = hv - mean;
+  const double nv = hv - mean;
+  *out_i = nv;
   if constexpr (kKind == PassKind::sd) {
-    o.mean2 += mean * mean;
+    const double d = hv - nv;
+    o.d2 += d * d;
     o.h2 += hv * hv;
   } else if constexpr (kKind == PassKind::rilling) {
     const double amp = 0.5 * std::abs(u - l);
-    const double am = std::abs(mean);
-    o.over1 += static_cast<std::size_t>(am > theta1 * amp);
-    o.over2 += static_cast<std::size_t>(am > theta2 * amp);
+    const double sx = std::abs(mean) / amp;
+    o.over1 += static_cast<std::size_t>(sx > theta1);
+    o.over2 += static_cast<std::size_t>(sx > theta2);
+  } else if constexpr (kKind == PassKind::pyemd) {
+    const double d = nv - hv;
+    const double q = d / nv;
+    o.new2 += nv * nv;
+    o.d2 += d * d;
+    o.q2 += q * q;
+    o.h2 += hv * hv;
+    o.hmax = std::max(o.hmax, hv);
+    o.hmin = std::min(o.hmin, hv);
   }
 }
 
@@ -317,7 +335,7 @@ PassOut fused_pass(const double* h, double* out, Workspace& ws, double theta1, d
   KnotBuffer& nu = ws.upper[ws.cur ^ 1U];
   KnotBuffer& nl = ws.lower[ws.cur ^ 1U];
   const ExtremaOut eo{nu.interior_t(), nu.interior_v(), nl.interior_t(), nl.interior_v()};
-  ExtremaScanner scanner(n, &eo);
+  ExtremaScanner scanner(n, &eo, ws.rule);
   const Kernels kern = kernels();
   std::size_t ju = first_segment(ws.upper_env);
   std::size_t jl = first_segment(ws.lower_env);
@@ -349,7 +367,9 @@ PassOut fused_pass(const double* h, double* out, Workspace& ws, double theta1, d
   return o;
 }
 
-void build_envelopes(const double* h, Workspace& ws, const ExtremaCounts& c,
+// Both envelopes of h from the extrema in pair ws.cur (counts c). False when the boundary
+// cannot be built (emd.m's conventions), which ends the sifting.
+bool build_envelopes(const double* h, Workspace& ws, const ExtremaCounts& c,
                      const EmdOptions& opts) {
   KnotBuffer& up = ws.upper[ws.cur];
   KnotBuffer& lo = ws.lower[ws.cur];
@@ -357,9 +377,24 @@ void build_envelopes(const double* h, Workspace& ws, const ExtremaCounts& c,
     refine_parabolic(h, ws.n, up.interior_t(), up.interior_v(), c.maxima);
     refine_parabolic(h, ws.n, lo.interior_t(), lo.interior_v(), c.minima);
   }
-  add_boundary(h, ws.n, opts.boundary, opts.mirror_extrema, up, c.maxima, lo, c.minima);
-  PiecewiseCubic::build_pair(opts.spline, ws.upper_env, up.knots_t(), up.knots_v(), up.count,
-                             ws.lower_env, lo.knots_t(), lo.knots_v(), lo.count);
+  if (!add_boundary(h, ws.n, opts.boundary, opts.mirror_extrema, opts.convention, up, c.maxima, lo,
+                    c.minima)) {
+    return false;
+  }
+  Spline ku = opts.spline, kl = opts.spline;
+  if (opts.convention == Convention::pyemd && opts.spline == Spline::not_a_knot) {
+    // PyEMD's cubic_spline_3pts: three knots make a natural spline, not a parabola.
+    if (up.count == 3) ku = Spline::natural;
+    if (lo.count == 3) kl = Spline::natural;
+  }
+  if (ku == kl) {
+    PiecewiseCubic::build_pair(ku, ws.upper_env, up.knots_t(), up.knots_v(), up.count,
+                               ws.lower_env, lo.knots_t(), lo.knots_v(), lo.count);
+  } else {
+    ws.upper_env.build(ku, up.knots_t(), up.knots_v(), up.count);
+    ws.lower_env.build(kl, lo.knots_t(), lo.knots_v(), lo.count);
+  }
+  return true;
 }
 
 inline std::size_t count_gap(const ExtremaCounts& c) noexcept {
@@ -367,18 +402,69 @@ inline std::size_t count_gap(const ExtremaCounts& c) noexcept {
   return e > z ? e - z : z - e;
 }
 
+inline std::size_t abs_diff(std::size_t a, std::size_t b) noexcept { return a > b ? a - b : b - a; }
+
+// PyEMD's check_imf on the knots of h's envelopes (pair ws.cur) and the sums of the pass.
+bool pyemd_check_imf(const Workspace& ws, const PassOut& p, const SiftingOptions& so) noexcept {
+  const KnotBuffer& up = ws.upper[ws.cur];
+  const KnotBuffer& lo = ws.lower[ws.cur];
+  for (std::size_t i = 0; i < up.count; ++i) {
+    if (up.knots_v()[i] < 0.0) return false;
+  }
+  for (std::size_t i = 0; i < lo.count; ++i) {
+    if (lo.knots_v()[i] > 0.0) return false;
+  }
+  if (p.new2 < 1e-10) return false;
+  if (p.d2 / (p.hmax - p.hmin) < so.svar_threshold) return true;
+  if (p.q2 < so.sd_threshold) return true;
+  return p.d2 / p.h2 < so.energy_ratio_threshold;
+}
+
 }  // namespace
+
+ExtremaRule extrema_rule(Convention c) noexcept {
+  switch (c) {
+    case Convention::emdm:
+      return ExtremaRule::emdm;
+    case Convention::pyemd:
+      return ExtremaRule::pyemd;
+    case Convention::emd_package:
+      return ExtremaRule::strict;
+    case Convention::sift:
+    case Convention::libeemd:
+      break;
+  }
+  return ExtremaRule::sift;
+}
+
+bool siftable(const ExtremaCounts& c, const EmdOptions& opts) noexcept {
+  switch (opts.convention) {
+    case Convention::emd_package:
+      return c.maxima >= 2 && c.minima >= 2;  // get_padded_extrema needs two of each
+    case Convention::libeemd:
+      // The end samples are knots of both envelopes: libeemd sifts whatever is left.
+      if (opts.boundary == Boundary::linear_extrapolation || opts.boundary == Boundary::none) {
+        return true;
+      }
+      break;
+    case Convention::sift:
+    case Convention::emdm:
+    case Convention::pyemd:
+      break;
+  }
+  return c.siftable();
+}
 
 ExtremaCounts scan_into(const double* x, Workspace& ws) noexcept {
   KnotBuffer& up = ws.upper[ws.cur];
   KnotBuffer& lo = ws.lower[ws.cur];
-  return find_extrema(x, ws.n,
-                      {up.interior_t(), up.interior_v(), lo.interior_t(), lo.interior_v()});
+  return find_extrema(x, ws.n, {up.interior_t(), up.interior_v(), lo.interior_t(), lo.interior_v()},
+                      ws.rule);
 }
 
 ExtremaCounts sift_once(const double* h, double* out, Workspace& ws, const ExtremaCounts& c,
                         const EmdOptions& opts) {
-  build_envelopes(h, ws, c, opts);
+  (void)build_envelopes(h, ws, c, opts);
   ExtremaCounts next;
   fused_pass<PassKind::plain>(h, out, ws, 0.0, 0.0, next);
   return next;
@@ -390,7 +476,7 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
   const SiftingOptions& so = opts.sifting;
   SiftResult res;
   ExtremaCounts c = known != nullptr ? *known : scan_into(r, ws);
-  if (!c.siftable()) return res;
+  if (!siftable(c, opts)) return res;
   res.extracted = true;
 
   // Ping-pong between the output and ws.h0; under the fixed rule the last sifting lands in
@@ -401,28 +487,47 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
   int which = 0;
   unsigned k = 0;
   unsigned s_run = 0;
+  ExtremaCounts before;  // S-number: the counts one sifting earlier
   SiftStop why = SiftStop::max_siftings;
   for (;;) {
-    if (!c.siftable()) {
+    if (!siftable(c, opts)) {
       why = SiftStop::few_extrema;
       break;
     }
-    if (so.rule == StopRule::s_number && k > 0) {
+    if (so.rule == StopRule::fix_h && k > 0) {
       s_run = count_gap(c) <= 1 ? s_run + 1 : 0;
       if (s_run >= so.s_number) {
-        why = SiftStop::s_number;
+        why = SiftStop::fix_h;
         break;
       }
     }
-    build_envelopes(cur, ws, c, opts);
+    if (so.rule == StopRule::s_number) {
+      // libeemd 1.4.1: the counts of maxima, minima and zero crossings moved by at most one in
+      // all since the last sifting, S times in a row, and then an IMF (the first sifting has
+      // nothing to compare with).
+      if (k > 0) {
+        const std::size_t moved = abs_diff(c.maxima, before.maxima) +
+                                  abs_diff(c.minima, before.minima) +
+                                  abs_diff(c.zero_crossings, before.zero_crossings);
+        s_run = moved <= 1 ? s_run + 1 : 0;
+        if (s_run >= so.s_number && count_gap(c) <= 1) {
+          why = SiftStop::s_number;
+          break;
+        }
+      }
+      before = c;
+    }
+    if (!build_envelopes(cur, ws, c, opts)) {
+      why = SiftStop::few_extrema;  // emd.m: the envelope could not be built; cur is the IMF
+      break;
+    }
     double* next = bufs[which];
     bool stop_after = false;
     ExtremaCounts cn;
     switch (so.rule) {
       case StopRule::cauchy_sd: {
         const PassOut p = fused_pass<PassKind::sd>(cur, next, ws, 0.0, 0.0, cn);
-        const double sd = p.h2 > 0.0 ? p.mean2 / p.h2 : 0.0;
-        if (sd < so.sd_threshold) {
+        if (p.d2 / p.h2 < so.sd_threshold) {
           why = SiftStop::cauchy_sd;
           stop_after = true;
         }
@@ -430,13 +535,25 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
       }
       case StopRule::rilling: {
         const PassOut p = fused_pass<PassKind::rilling>(cur, next, ws, so.theta1, so.theta2, cn);
-        if (static_cast<double>(p.over1) <= so.alpha * static_cast<double>(n) && p.over2 == 0) {
+        // emd.m: stop = ~((mean(sx > sd) > tol | any(sx > sd2)) ...) && ~(|nzm - nem| > 1)
+        const bool small = !(static_cast<double>(p.over1) / static_cast<double>(n) > so.alpha ||
+                             p.over2 > 0);
+        if (small && count_gap(c) <= 1) {
           why = SiftStop::rilling;  // emd.m keeps the signal whose mean passed the test
+        }
+        break;
+      }
+      case StopRule::pyemd: {
+        const PassOut p = fused_pass<PassKind::pyemd>(cur, next, ws, 0.0, 0.0, cn);
+        if (pyemd_check_imf(ws, p, so) && count_gap(cn) < 2) {
+          why = SiftStop::pyemd;
+          stop_after = true;
         }
         break;
       }
       case StopRule::fixed:
       case StopRule::s_number:
+      case StopRule::fix_h:
         fused_pass<PassKind::plain>(cur, next, ws, 0.0, 0.0, cn);
         break;
     }
@@ -486,30 +603,123 @@ double sum_squares(const double* x, std::size_t n) noexcept {
 
 bool residue_ends(const double* r, std::size_t n, const EmdOptions& opts, double energy_x,
                   DecompositionStop& why) noexcept {
-  if (opts.max_energy_ratio_db <= 0.0) return false;
-  const double er = sum_squares(r, n);
-  if (er == 0.0 || energy_x > er * std::pow(10.0, opts.max_energy_ratio_db / 10.0)) {
-    why = DecompositionStop::energy_ratio;
-    return true;
+  if (opts.max_energy_ratio_db > 0.0) {
+    const double er = sum_squares(r, n);
+    if (er == 0.0 || energy_x > er * std::pow(10.0, opts.max_energy_ratio_db / 10.0)) {
+      why = DecompositionStop::energy_ratio;
+      return true;
+    }
+  }
+  const bool power = opts.total_power_threshold > 0.0 && opts.convention != Convention::emd_package;
+  if (opts.range_threshold > 0.0 || power) {
+    // PyEMD's end_condition: max - min < range_thr, then sum |r| < total_power_thr.
+    double hi = r[0], lo = r[0], l1 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      hi = std::max(hi, r[i]);
+      lo = std::min(lo, r[i]);
+      l1 += std::abs(r[i]);
+    }
+    if (hi - lo < opts.range_threshold || (power && l1 < opts.total_power_threshold)) {
+      why = DecompositionStop::small_residue;
+      return true;
+    }
   }
   return false;
 }
 
 namespace {
 
-// r -= imf, with the extrema of the new r found in the same pass (into pair ws.cur).
-ExtremaCounts subtract_and_scan(double* r, const double* imf, Workspace& ws) noexcept {
+// numpy's pairwise summation (DOUBLE_pairwise_sum) of a[0][i] .. a[m - 1][i]: what np.sum
+// gives along an axis of m elements.
+double numpy_pairwise(const double* const* a, std::size_t m, std::size_t i) noexcept {
+  if (m < 8) {
+    double res = 0.0;
+    for (std::size_t j = 0; j < m; ++j) res += a[j][i];
+    return res;
+  }
+  if (m <= 128) {
+    double r[8];
+    for (std::size_t j = 0; j < 8; ++j) r[j] = a[j][i];
+    std::size_t j = 8;
+    for (; j < m - m % 8; j += 8) {
+      for (std::size_t q = 0; q < 8; ++q) r[q] += a[j + q][i];
+    }
+    double res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
+    for (; j < m; ++j) res += a[j][i];
+    return res;
+  }
+  std::size_t m2 = m / 2;
+  m2 -= m2 % 8;
+  return numpy_pairwise(a, m2, i) + numpy_pairwise(a + m2, m - m2, i);
+}
+
+// The residue after IMF number k (0-based), with its extrema found in the same pass (into pair
+// ws.cur):
+//   Sift, emd.m, libeemd: r -= imf;
+//   PyEMD: r = x - np.sum(IMF, axis=0), which adds the IMFs in order: ((c0 + c1) + c2) ...;
+//   emd 0.4: r = x - imf.sum(axis=1), numpy's row reduction: c0 + pairwise(c1, ..., ck).
+ExtremaCounts next_residue(const double* x, double* r, std::size_t k, ImfSink& imfs, Workspace& ws,
+                           Convention conv) {
   const std::size_t n = ws.n;
   KnotBuffer& up = ws.upper[ws.cur];
   KnotBuffer& lo = ws.lower[ws.cur];
   const ExtremaOut eo{up.interior_t(), up.interior_v(), lo.interior_t(), lo.interior_v()};
-  ExtremaScanner scanner(n, &eo);
+  ExtremaScanner scanner(n, &eo, ws.rule);
+  const double* imf = imfs.column(k);
+  const bool from_sum = conv == Convention::pyemd || conv == Convention::emd_package;
+  if (from_sum && ws.imf_sum.size() != n) ws.imf_sum.assign(n, 0.0);
+  double* acc = ws.imf_sum.data();
+  std::vector<const double*> cols;
+  if (conv == Convention::emd_package && k >= 8) {
+    for (std::size_t j = 1; j <= k; ++j) cols.push_back(imfs.column(j));
+  }
+  const double* first = conv == Convention::emd_package ? imfs.column(0) : nullptr;
   for (std::size_t b0 = 0; b0 < n; b0 += Workspace::kBlock) {
     const std::size_t b1 = std::min(n, b0 + Workspace::kBlock);
-    for (std::size_t i = b0; i < b1; ++i) r[i] -= imf[i];
+    if (conv == Convention::pyemd) {
+      for (std::size_t i = b0; i < b1; ++i) {
+        acc[i] = k == 0 ? imf[i] : acc[i] + imf[i];
+        r[i] = x[i] - acc[i];
+      }
+    } else if (conv == Convention::emd_package) {
+      // acc holds pairwise(c1, ..., ck), 0 for k = 0: a running sum from 0 below eight terms.
+      for (std::size_t i = b0; i < b1; ++i) {
+        if (k == 0) {
+          acc[i] = 0.0;
+          r[i] = x[i] - first[i];
+        } else {
+          acc[i] = k < 8 ? acc[i] + imf[i] : numpy_pairwise(cols.data(), k, i);
+          r[i] = x[i] - (first[i] + acc[i]);
+        }
+      }
+    } else {
+      for (std::size_t i = b0; i < b1; ++i) r[i] -= imf[i];
+    }
     scanner.feed(r, b1);
   }
   return scanner.finish(r);
+}
+
+// PyEMD ends by dropping its last IMF when that IMF has at most two extrema (its "trend"); the
+// residue is then x - the sum of the others.
+void drop_pyemd_trend(const double* x, double* residual, std::size_t n, ImfSink& imfs,
+                      std::vector<ImfStats>& stats) {
+  if (stats.empty() || stats.back().maxima + stats.back().minima > 2) return;
+  stats.pop_back();
+  std::copy(x, x + n, residual);
+  if (stats.empty()) return;
+  std::vector<double> sum(imfs.column(0), imfs.column(0) + n);
+  for (std::size_t k = 1; k < stats.size(); ++k) {
+    const double* c = imfs.column(k);
+    for (std::size_t i = 0; i < n; ++i) sum[i] += c[i];
+  }
+  for (std::size_t i = 0; i < n; ++i) residual[i] = x[i] - sum[i];
+}
+
+double max_abs(const double* x, std::size_t n) noexcept {
+  double m = 0.0;
+  for (std::size_t i = 0; i < n; ++i) m = std::max(m, std::abs(x[i]));
+  return m;
 }
 
 }  // namespace
@@ -520,23 +730,52 @@ DecompositionStop decompose(const double* x, std::size_t n, std::size_t cap, con
   std::copy(x, x + n, residual);
   stats.clear();
   if (n <= 3) return DecompositionStop::too_few_samples;
+  const Convention conv = opts.convention;
   const double ex = opts.max_energy_ratio_db > 0.0 ? sum_squares(x, n) : 0.0;
+  const double floor = opts.amplitude_floor > 0.0 ? opts.amplitude_floor * max_abs(x, n) : 0.0;
   ExtremaCounts next_counts;
   const ExtremaCounts* known = nullptr;  // extrema of the residue, if already found
+  const auto finish = [&](DecompositionStop why) {
+    if (conv == Convention::pyemd) drop_pyemd_trend(x, residual, n, imfs, stats);
+    return why;
+  };
   for (std::size_t k = 0;; ++k) {
-    if (k >= cap) return DecompositionStop::max_imfs;
+    if (k >= cap) return finish(DecompositionStop::max_imfs);
     DecompositionStop why{};
-    if (k > 0 && residue_ends(residual, n, opts, ex, why)) return why;
+    if (k > 0 && residue_ends(residual, n, opts, ex, why)) return finish(why);
+    if (floor > 0.0 && max_abs(residual, n) < floor) {
+      return finish(DecompositionStop::small_residue);  // emd.m: "too small amplitude"
+    }
     double* imf = imfs.column(k);
-    const SiftResult s = sift_imf(residual, imf, ws, opts, known);
-    if (!s.extracted) return DecompositionStop::few_extrema;
-    if (k + 1 < cap) {
-      next_counts = subtract_and_scan(residual, imf, ws);
+    SiftResult s = sift_imf(residual, imf, ws, opts, known);
+    if (!s.extracted) {
+      if (conv != Convention::emd_package) return finish(DecompositionStop::few_extrema);
+      // emd 0.4 returns the residue that has no envelopes as its last IMF, its trend.
+      std::copy(residual, residual + n, imf);
+      const ExtremaCounts c = known != nullptr ? *known : count_extrema(imf, n, ws.rule);
+      s.stats = {.siftings = 0,
+                 .stop = SiftStop::few_extrema,
+                 .converged = true,
+                 .maxima = c.maxima,
+                 .minima = c.minima,
+                 .zero_crossings = c.zero_crossings};
+    } else if (conv == Convention::pyemd && s.stats.stop == SiftStop::few_extrema) {
+      return finish(DecompositionStop::few_extrema);  // PyEMD drops a trend met mid-sifting
+    }
+    stats.push_back(s.stats);
+    if (k + 1 < cap || conv == Convention::pyemd || conv == Convention::emd_package) {
+      next_counts = next_residue(x, residual, k, imfs, ws, conv);
       known = &next_counts;
     } else {
       for (std::size_t i = 0; i < n; ++i) residual[i] -= imf[i];
     }
-    stats.push_back(s.stats);
+    if (conv == Convention::emd_package) {
+      // get_next_imf's continue_flag (the sifting ran out of envelopes), then sift_thresh.
+      if (s.stats.stop == SiftStop::few_extrema) return DecompositionStop::few_extrema;
+      double l1 = 0.0;
+      for (std::size_t i = 0; i < n; ++i) l1 += std::abs(imf[i]);
+      if (l1 < opts.total_power_threshold) return DecompositionStop::small_residue;
+    }
   }
 }
 

@@ -21,6 +21,7 @@ struct Workspace {
   static constexpr std::size_t kBlock = 512;
   Workspace(std::size_t n, const EmdOptions& opts);
   std::size_t n;
+  ExtremaRule rule = ExtremaRule::sift;  ///< the convention's extrema and zero crossings
   std::vector<double> h0;  ///< ping-pong buffer of the candidate IMF (the other is the output)
   /// Knots of the current candidate (pair `cur`) and of the next one (pair 1 - cur), which the
   /// fused pass writes while the current envelopes still read their knots.
@@ -28,7 +29,13 @@ struct Workspace {
   unsigned cur = 0;
   PiecewiseCubic upper_env, lower_env;
   std::vector<double> upper_block, lower_block;  ///< one block of each envelope
+  /// The sum of the IMFs so far, for conventions whose residue is x - sum (PyEMD, emd 0.4);
+  /// allocated on first use.
+  std::vector<double> imf_sum;
 };
+
+/// The extrema rule of a convention.
+[[nodiscard]] ExtremaRule extrema_rule(Convention c) noexcept;
 
 /// Outcome of sifting one IMF.
 struct SiftResult {
@@ -47,6 +54,9 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
 /// extrema of out to pair 1 - ws.cur (pairs are not swapped). Returns the counts of out.
 ExtremaCounts sift_once(const double* h, double* out, Workspace& ws, const ExtremaCounts& c,
                         const EmdOptions& opts);
+
+/// Whether counts `c` leave envelopes to take under `opts` (its convention and boundary).
+[[nodiscard]] bool siftable(const ExtremaCounts& c, const EmdOptions& opts) noexcept;
 
 /// Finds the extrema of x[0..n) into ws's knot pair `ws.cur`.
 ExtremaCounts scan_into(const double* x, Workspace& ws) noexcept;

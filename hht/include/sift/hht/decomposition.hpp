@@ -14,12 +14,17 @@ namespace sift::hht {
 /// Why the sifting of one IMF ended.
 enum class SiftStop {
   fixed,         ///< the fixed number of siftings was done
-  s_number,      ///< the S-number criterion held S times in a row
+  s_number,      ///< the S-number criterion held (stable counts S times, then an IMF)
   cauchy_sd,     ///< Cauchy SD fell below its threshold
   rilling,       ///< Rilling's theta1/theta2/alpha criterion held
   max_siftings,  ///< the cap was reached first (not converged)
-  few_extrema,   ///< the sifted signal had fewer than three extrema (no envelope to take)
+  few_extrema,   ///< the candidate had too few extrema for envelopes (fewer than three; under
+                 ///< emd.m's conventions also too few to mirror, under emd 0.4's fewer than two
+                 ///< maxima or minima)
+  fix_h,         ///< |extrema - zero crossings| <= 1 held for S siftings in a row
+  pyemd,         ///< PyEMD's check_imf and extrema/zero-crossing test held
 };
+inline constexpr std::size_t kSiftStopCount = 8;
 
 /// Why the decomposition ended.
 enum class DecompositionStop {
@@ -27,7 +32,10 @@ enum class DecompositionStop {
   max_imfs,         ///< the IMF count reached max_imfs (or the automatic count)
   few_extrema,      ///< the residue is monotone or has fewer than three extrema
   energy_ratio,     ///< the signal-to-residue energy ratio exceeded max_energy_ratio_db
+  small_residue,    ///< the residue (or, emd 0.4, the last IMF) fell below amplitude_floor,
+                    ///< range_threshold or total_power_threshold
 };
+inline constexpr std::size_t kDecompositionStopCount = 5;
 
 [[nodiscard]] std::string_view to_string(SiftStop s) noexcept;
 [[nodiscard]] std::string_view to_string(DecompositionStop s) noexcept;

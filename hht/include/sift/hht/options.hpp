@@ -22,34 +22,60 @@ enum class Spline {
 enum class Boundary {
   mirror,                ///< mirror N extrema about the end extremum or the end point
                          ///< (Rilling & Flandrin's emd.m rule); default, N = mirror_extrema
-  linear_extrapolation,  ///< one knot at each end on the line through the two end extrema,
-                         ///< clipped by the end sample (Wu & Huang 2009, libeemd)
+  linear_extrapolation,  ///< a knot at each end sample, moved out to the line through the two
+                         ///< nearest extrema when that is more extreme (Wu & Huang 2009,
+                         ///< libeemd 1.4.1; with fewer than two extrema the end sample itself)
   none,                  ///< the end samples themselves are knots of both envelopes
   antisymmetric,         ///< odd reflection about the end sample: x(-t) = 2 x(0) - x(t)
+  reflect_extrema,       ///< extremum positions reflected about the outermost extremum, its
+                         ///< value repeated, until past the end (the emd package's
+                         ///< get_padded_extrema with its defaults)
 };
 
 /// Rule that ends the sifting of one IMF (always under SiftingOptions::max_siftings).
 enum class StopRule {
   fixed,      ///< exactly `fixed_siftings` siftings (libeemd with S = 0, PyEMD FIXE)
-  s_number,   ///< S consecutive siftings whose extrema and zero-crossing counts differ by at
-              ///< most one (Huang et al. 1999/2003; libeemd's default S = 4)
+  s_number,   ///< the S-number (Huang et al. 2003, as libeemd 1.4.1 computes it): the counts of
+              ///< maxima, minima and zero crossings change by at most one in all for S
+              ///< successive siftings, and then extrema and zero crossings differ by at most one
+  fix_h,      ///< S successive siftings each leaving |extrema - zero crossings| <= 1, counts
+              ///< allowed to change (emd.m's FIX_H, PyEMD's FIXE_H; Sift's "S-number" before 0.2)
   cauchy_sd,  ///< SD = sum (h_{k-1} - h_k)^2 / sum h_{k-1}^2 < sd_threshold (Huang 1998,
               ///< in the ratio-of-sums form MATLAB's SiftRelativeTolerance uses)
   rilling,    ///< |mean| / amplitude < theta1 except on a fraction alpha of the samples, and
-              ///< < theta2 everywhere (Rilling, Flandrin & Goncalves 2003; emd.m default)
+              ///< < theta2 everywhere, and |extrema - zero crossings| <= 1 (Rilling, Flandrin &
+              ///< Goncalves 2003; emd.m default)
+  pyemd,      ///< PyEMD's check_imf and |extrema - zero crossings| < 2: every maximum knot >= 0
+              ///< and minimum knot <= 0, and one of scaled variance < svar_threshold,
+              ///< sum ((h_k - h_{k-1}) / h_k)^2 < sd_threshold, energy ratio <
+              ///< energy_ratio_threshold
 };
 
 struct SiftingOptions {
-  StopRule rule = StopRule::s_number;
+  StopRule rule = StopRule::fix_h;
   unsigned fixed_siftings = 10;  ///< [1, inf), for StopRule::fixed
-  unsigned s_number = 4;         ///< [1, inf), for StopRule::s_number
-  double sd_threshold = 0.2;     ///< (0, inf), for StopRule::cauchy_sd
+  unsigned s_number = 4;         ///< [1, inf), for StopRule::s_number and fix_h
+  double sd_threshold = 0.2;     ///< (0, inf), for StopRule::cauchy_sd and pyemd (std_thr)
   double theta1 = 0.05;          ///< (0, inf), for StopRule::rilling
   double theta2 = 0.5;           ///< [theta1, inf), for StopRule::rilling
   double alpha = 0.05;           ///< [0, 1], for StopRule::rilling
+  double svar_threshold = 0.001;          ///< (0, inf), for StopRule::pyemd (svar_thr)
+  double energy_ratio_threshold = 0.2;    ///< (0, inf), for StopRule::pyemd (energy_ratio_thr)
   unsigned max_siftings = 50;    ///< [1, inf): cap under every rule
   /// Throws std::invalid_argument naming the field.
   void validate() const;
+};
+
+/// Conventions of one published implementation where the definitions of EMD leave room: where
+/// a flat extremum lies, what a zero crossing is, what the boundary does when too few extrema
+/// are left to mirror, which envelopes a few knots make, how the residue is formed and when the
+/// decomposition ends. Presets set it; docs/conventions-emd.md lists every difference.
+enum class Convention {
+  sift,         ///< Sift's own (documented in docs/conventions-emd.md)
+  emdm,         ///< G. Rilling's emd.m (2007)
+  pyemd,        ///< PyEMD 1.10.2 EMD()
+  libeemd,      ///< libeemd 1.4.1 emd()/eemd()
+  emd_package,  ///< A. J. Quinn's emd 0.4 (emd.sift.sift)
 };
 
 /// `max_imfs` value meaning "until the residue has fewer than three extrema" (emd.m's
@@ -69,6 +95,17 @@ struct EmdOptions {
   /// [0, inf) dB. 0 disables. Otherwise the decomposition stops once
   /// 10 log10(sum x^2 / sum r^2) exceeds it (MATLAB's MaxEnergyRatio, default 20 there).
   double max_energy_ratio_db = 0.0;
+  /// [0, 1). 0 disables. The decomposition stops before an IMF whose residue has
+  /// max |r| < amplitude_floor * max |x| (emd.m: 1e-10, "too small amplitude").
+  double amplitude_floor = 0.0;
+  /// [0, inf), in the units of x. 0 disables. The decomposition stops after an IMF that leaves
+  /// max r - min r < range_threshold (PyEMD's range_thr, 0.001 there).
+  double range_threshold = 0.0;
+  /// [0, inf), in the units of x. 0 disables. The decomposition stops after an IMF that leaves
+  /// sum |r| < total_power_threshold (PyEMD's total_power_thr, 0.005 there) or, with
+  /// Convention::emd_package, after an IMF with sum |imf| below it (sift_thresh, 1e-8).
+  double total_power_threshold = 0.0;
+  Convention convention = Convention::sift;
   /// Throws std::invalid_argument naming the field.
   void validate() const;
 };

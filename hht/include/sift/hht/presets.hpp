@@ -9,8 +9,9 @@
 
 namespace sift::hht {
 
-/// "default" (Sift's own), "rilling" (emd.m), "pyemd" (PyEMD), "libeemd" (libeemd) and
-/// "matlab" (MATLAB's emd). Unknown names throw std::invalid_argument listing the known ones.
+/// "default" (Sift's own), "rilling" (emd.m), "pyemd" (PyEMD), "libeemd" (libeemd), "emd" (the emd
+/// package) and "matlab" (MATLAB's emd). Unknown names throw std::invalid_argument listing the
+/// known ones.
 [[nodiscard]] EmdOptions preset(std::string_view name);
 /// The names preset() knows, in a fixed order.
 [[nodiscard]] std::span<const std::string_view> preset_names() noexcept;
