@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstdio>
 #include <limits>
 
 #include "simd.hpp"
@@ -93,10 +94,17 @@ inline void pass_sample(PassOut& o, double u, double l, double hv, double* out_i
 // segment reaches down to any sample and the last one up to any. Computed where it is needed, from
 // the knot, rather than stored (one array less to write and read per sifting, which counts once the
 // knots leave the caches).
-inline std::ptrdiff_t segment_end(const double* t, std::size_t next, std::size_t segs) noexcept {
+// With right-closed segments (libeemd's evaluation) sample i is in the segment j with
+// t_j < i <= t_{j+1}: segment `next` starts at floor(t_next) + 1.
+inline std::ptrdiff_t segment_end(const double* t, std::size_t next, std::size_t segs,
+                                  bool right_closed) noexcept {
   if (next >= segs) return std::numeric_limits<std::ptrdiff_t>::max();
   const double tj = t[next];  // |tj| < 2 n: mirrored knots stay within one length of the ends
   auto c = static_cast<std::ptrdiff_t>(tj);
+  if (right_closed) {
+    c -= static_cast<std::ptrdiff_t>(static_cast<double>(c) > tj);
+    return c + 1;
+  }
   c += static_cast<std::ptrdiff_t>(static_cast<double>(c) < tj);
   return c;
 }
@@ -105,7 +113,7 @@ inline std::ptrdiff_t segment_end(const double* t, std::size_t next, std::size_t
 std::size_t first_segment(const PiecewiseCubic& p) noexcept {
   const std::size_t segs = p.segments();
   std::size_t j0 = 0;
-  while (segment_end(p.t(), j0 + 1, segs) <= 0) ++j0;
+  while (segment_end(p.t(), j0 + 1, segs, p.right_closed()) <= 0) ++j0;
   return j0;
 }
 
@@ -121,10 +129,11 @@ void eval_block_base(const PiecewiseCubic& p, std::size_t& seg, std::ptrdiff_t b
                      std::ptrdiff_t b1, double* buf, const double* u, const double* h) noexcept {
   const double *pt = p.t(), *pa = p.a(), *pb = p.b(), *pc = p.c(), *pd = p.d();
   const std::size_t segs = p.segments();
+  const bool rc = p.right_closed();
   std::size_t j = seg;  // in a register, not through the reference, across segments
   std::ptrdiff_t i = b0;
   for (;;) {
-    const std::ptrdiff_t end = segment_end(pt, j + 1, segs);
+    const std::ptrdiff_t end = segment_end(pt, j + 1, segs, rc);
     const std::ptrdiff_t lim = std::min(end, b1);
     std::ptrdiff_t o = i - b0;
 #if defined(__SSE2__)
@@ -203,12 +212,13 @@ __attribute__((target("avx2"))) void eval_block_avx2(const PiecewiseCubic& p, st
                                                      const double* h) noexcept {
   const double *pt = p.t(), *pa = p.a(), *pb = p.b(), *pc = p.c(), *pd = p.d();
   const std::size_t segs = p.segments();
+  const bool rc = p.right_closed();
   std::size_t j = seg;
   const __m256d four = _mm256_set1_pd(4.0), half = _mm256_set1_pd(0.5);
   const __m256d ramp = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
   std::ptrdiff_t i = b0;
   for (;;) {
-    const std::ptrdiff_t end = segment_end(pt, j + 1, segs);
+    const std::ptrdiff_t end = segment_end(pt, j + 1, segs, rc);
     const std::ptrdiff_t lim = std::min(end, b1);
     std::ptrdiff_t o = i - b0;
     const __m256d t = _mm256_broadcast_sd(pt + j), a = _mm256_broadcast_sd(pa + j),
@@ -257,12 +267,13 @@ __attribute__((target("avx512f"))) void eval_block_avx512(const PiecewiseCubic& 
                                                           const double* h) noexcept {
   const double *pt = p.t(), *pa = p.a(), *pb = p.b(), *pc = p.c(), *pd = p.d();
   const std::size_t segs = p.segments();
+  const bool rc = p.right_closed();
   std::size_t j = seg;
   const __m512d eight = _mm512_set1_pd(8.0), half = _mm512_set1_pd(0.5);
   const __m512d ramp = _mm512_set_pd(7.0, 6.0, 5.0, 4.0, 3.0, 2.0, 1.0, 0.0);
   std::ptrdiff_t i = b0;
   for (;;) {
-    const std::ptrdiff_t end = segment_end(pt, j + 1, segs);
+    const std::ptrdiff_t end = segment_end(pt, j + 1, segs, rc);
     const std::ptrdiff_t lim = std::min(end, b1);
     std::ptrdiff_t o = i - b0;
     const __m512d t = _mm512_set1_pd(pt[j]), a = _mm512_set1_pd(pa[j]), b = _mm512_set1_pd(pb[j]),
@@ -342,6 +353,24 @@ PassOut fused_pass(const double* h, double* out, Workspace& ws, double theta1, d
   double* ub = ws.upper_block.data();
   double* lb = ws.lower_block.data();
   PassOut o;
+  if (ws.upper_env.newton() || ws.lower_env.newton()) {
+    // A few-knot polynomial envelope (libeemd): sample by sample (at most a few knots each).
+    for (std::size_t b0 = 0; b0 < n; b0 += Workspace::kBlock) {
+      const std::size_t b1 = std::min(n, b0 + Workspace::kBlock);
+      for (std::size_t i = b0; i < b1; ++i) {
+        const auto at = static_cast<double>(i);
+        const double u = ws.upper_env(at), l = ws.lower_env(at);
+        if constexpr (kKind == PassKind::plain) {
+          out[i] = h[i] - 0.5 * (u + l);
+        } else {
+          pass_sample<kKind>(o, u, l, h[i], out + i, theta1, theta2);
+        }
+      }
+      scanner.feed(out, b1);
+    }
+    counts = scanner.finish(out);
+    return o;
+  }
   for (std::size_t b0 = 0; b0 < n; b0 += Workspace::kBlock) {
     const std::size_t b1 = std::min(n, b0 + Workspace::kBlock);
     const std::size_t len = b1 - b0;
@@ -387,7 +416,20 @@ bool build_envelopes(const double* h, Workspace& ws, const ExtremaCounts& c,
     if (up.count == 3) ku = Spline::natural;
     if (lo.count == 3) kl = Spline::natural;
   }
-  if (ku == kl) {
+  if (opts.convention == Convention::libeemd) {
+    // libeemd: fewer than four knots make GSL's interpolating polynomial, more its own spline.
+    const auto one = [](PiecewiseCubic& env, Spline kind, const KnotBuffer& b) {
+      if (b.count <= 3) {
+        env.build_newton(b.knots_t(), b.knots_v(), b.count);
+      } else if (kind == Spline::not_a_knot) {
+        env.build_libeemd(b.knots_t(), b.knots_v(), b.count);
+      } else {
+        env.build(kind, b.knots_t(), b.knots_v(), b.count);
+      }
+    };
+    one(ws.upper_env, ku, up);
+    one(ws.lower_env, kl, lo);
+  } else if (ku == kl) {
     PiecewiseCubic::build_pair(ku, ws.upper_env, up.knots_t(), up.knots_v(), up.count,
                                ws.lower_env, lo.knots_t(), lo.knots_v(), lo.count);
   } else {
@@ -501,6 +543,9 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
         break;
       }
     }
+    if (so.rule == StopRule::s_number && std::getenv("SIFT_DEBUG")) {
+      std::fprintf(stderr, "  it %u max %zu min %zu zc %zu S %u\n", k + 1, c.maxima + 2, c.minima + 2, c.zero_crossings, s_run);
+    }
     if (so.rule == StopRule::s_number) {
       // libeemd 1.4.1: the counts of maxima, minima and zero crossings moved by at most one in
       // all since the last sifting, S times in a row, and then an IMF (the first sifting has
@@ -545,6 +590,15 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
       }
       case StopRule::pyemd: {
         const PassOut p = fused_pass<PassKind::pyemd>(cur, next, ws, 0.0, 0.0, cn);
+        if (std::getenv("SIFT_DEBUG")) {
+          const KnotBuffer& up = ws.upper[ws.cur]; const KnotBuffer& lo = ws.lower[ws.cur];
+          bool mneg = false, mpos = false;
+          for (std::size_t i = 0; i < up.count; ++i) mneg |= up.knots_v()[i] < 0.0;
+          for (std::size_t i = 0; i < lo.count; ++i) mpos |= lo.knots_v()[i] > 0.0;
+          std::fprintf(stderr, " check %d svar %.17g std %.17g er %.17g ext %zu zc %zu %d %d nk %zu %zu\n",
+                       (int)pyemd_check_imf(ws, p, so), p.d2 / (p.hmax - p.hmin), p.q2, p.d2 / p.h2,
+                       cn.extrema(), cn.zero_crossings, (int)mneg, (int)mpos, up.count, lo.count);
+        }
         if (pyemd_check_imf(ws, p, so) && count_gap(cn) < 2) {
           why = SiftStop::pyemd;
           stop_after = true;

@@ -32,6 +32,8 @@ void PiecewiseCubic::build(Spline kind, const double* t, const double* v, std::s
   t_ = t;
   v_ = v;
   m_ = m;
+  newton_ = false;
+  right_closed_ = false;
   reserve(std::max<std::size_t>(m, 2));
   if (m == 1) {
     b_[0] = c_[0] = d_[0] = 0.0;
@@ -346,6 +348,8 @@ void PiecewiseCubic::build_pair(Spline kind, PiecewiseCubic& p, const double* pt
     e->t_ = first ? pt : qt;
     e->v_ = first ? pv : qv;
     e->m_ = first ? pm : qm;
+    e->newton_ = false;
+    e->right_closed_ = false;
     e->reserve(e->m_);
   }
   const Passes ps = passes();
@@ -459,11 +463,85 @@ void PiecewiseCubic::akima_slopes() {
   }
 }
 
+void PiecewiseCubic::build_newton(const double* t, const double* v, std::size_t m) {
+  t_ = t;
+  v_ = v;
+  m_ = m;
+  newton_ = true;
+  right_closed_ = false;
+  reserve(std::max<std::size_t>(m, 2));
+  // gsl_poly_dd_init, its loops as written.
+  b_[0] = v[0];
+  for (std::size_t j = m - 1; j >= 1; --j) b_[j] = (v[j] - v[j - 1]) / (t[j] - t[j - 1]);
+  for (std::size_t i = 2; i < m; ++i) {
+    for (std::size_t j = m - 1; j >= i; --j) b_[j] = (b_[j] - b_[j - 1]) / (t[j] - t[j - i]);
+  }
+}
+
+void PiecewiseCubic::build_libeemd(const double* x, const double* y, std::size_t m) {
+  t_ = x;
+  v_ = y;
+  m_ = m;
+  newton_ = false;
+  right_closed_ = true;
+  reserve(m);
+  // libeemd's emd_evaluate_spline, its expressions as written: the (m - 2) x (m - 2) system
+  // for c_1 .. c_{n-1} (n = m - 1), solved by GSL's solve_tridiag_nonsym.
+  const std::size_t n = m - 1, sys = m - 2;
+  thread_local std::vector<double> work;
+  work.resize(m + 5 * sys);
+  double* c = work.data();
+  double* diag = c + m;
+  double* sup = diag + sys;
+  double* sub = sup + sys;
+  double* g = sub + sys;
+  double* alpha = g + sys;
+  const double h0 = x[1] - x[0], h1 = x[2] - x[1];
+  const double hn1 = x[n] - x[n - 1], hn2 = x[n - 1] - x[n - 2];
+  diag[0] = h0 + 2 * h1;
+  sup[0] = h1 - h0;
+  g[0] = 3.0 / (h0 + h1) * ((y[2] - y[1]) - (h1 / h0) * (y[1] - y[0]));
+  for (std::size_t i = 2; i + 2 <= n; ++i) {
+    const double hi = x[i + 1] - x[i], him1 = x[i] - x[i - 1];
+    sub[i - 2] = him1;
+    diag[i - 1] = 2 * (him1 + hi);
+    sup[i - 1] = hi;
+    g[i - 1] = 3.0 * ((y[i + 1] - y[i]) / hi - (y[i] - y[i - 1]) / him1);
+  }
+  sub[n - 3] = hn2 - hn1;
+  diag[n - 2] = 2 * hn2 + hn1;
+  g[n - 2] = 3.0 / (hn1 + hn2) * ((hn2 / hn1) * (y[n] - y[n - 1]) - (y[n - 1] - y[n - 2]));
+  // GSL: elimination of the subdiagonal, then back substitution (alpha and z = g in place).
+  alpha[0] = diag[0];
+  for (std::size_t i = 1; i < sys; ++i) {
+    const double r = sub[i - 1] / alpha[i - 1];
+    alpha[i] = diag[i] - r * sup[i - 1];
+    g[i] = g[i] - r * g[i - 1];
+  }
+  double* sol = c + 1;
+  sol[sys - 1] = g[sys - 1] / alpha[sys - 1];
+  for (std::size_t i = sys - 1; i-- > 0;) sol[i] = (g[i] - sup[i] * sol[i + 1]) / alpha[i];
+  c[0] = c[1] + (h0 / h1) * (c[1] - c[2]);
+  c[n] = c[n - 1] + (hn1 / hn2) * (c[n - 1] - c[n - 2]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double hi = x[i + 1] - x[i];
+    b_[i] = (y[i + 1] - y[i]) / hi - (hi / 3.0) * (c[i + 1] + 2 * c[i]);
+    c_[i] = c[i];
+    d_[i] = (c[i + 1] - c[i]) / (3.0 * hi);
+  }
+}
+
 double PiecewiseCubic::operator()(double x) const noexcept {
+  if (newton_) {  // gsl_poly_dd_eval
+    double y = b_[m_ - 1];
+    for (std::size_t i = m_ - 1; i-- > 0;) y = b_[i] + (x - t_[i]) * y;
+    return y;
+  }
   std::size_t j = 0;
   if (m_ > 2) {
-    // Last knot <= x among t_[0..m-2], clamped to the first segment.
-    const double* it = std::upper_bound(t_ + 1, t_ + (m_ - 1), x);
+    // Last knot <= x (right-closed: < x) among t_[0..m-2], clamped to the first segment.
+    const double* it = right_closed_ ? std::lower_bound(t_ + 1, t_ + (m_ - 1), x)
+                                     : std::upper_bound(t_ + 1, t_ + (m_ - 1), x);
     j = static_cast<std::size_t>(it - t_) - 1;
   }
   const double s = x - t_[j];

@@ -20,6 +20,18 @@ class PiecewiseCubic {
   /// Builds the interpolant through (t[i], v[i]), i < m, m >= 1, t strictly increasing. The
   /// knot arrays are referenced, not copied: they must outlive the evaluations.
   void build(Spline kind, const double* t, const double* v, std::size_t m);
+  /// The polynomial through m <= 3 knots in Newton's divided-difference form, evaluated as GSL's
+  /// gsl_poly_dd_init / gsl_poly_dd_eval do (libeemd's envelope for fewer than four knots).
+  /// Not a piecewise cubic: evaluate it with operator() (newton() tells).
+  void build_newton(const double* t, const double* v, std::size_t m);
+  [[nodiscard]] bool newton() const noexcept { return newton_; }
+  /// The not-a-knot spline through m >= 4 knots with libeemd 1.4.1's arithmetic (Engeln-Muellges
+  /// & Uhlig's system for the c_i, GSL's tridiagonal elimination, its b_i and d_i), evaluated
+  /// as libeemd does: a sample on an interior knot belongs to the segment on its left.
+  void build_libeemd(const double* t, const double* v, std::size_t m);
+  /// Whether segment j covers (t_j, t_{j+1}] rather than [t_j, t_{j+1}).
+  [[nodiscard]] bool right_closed() const noexcept { return right_closed_; }
+
   /// p.build(kind, pt, pv, pm) and q.build(kind, qt, qv, qm), with the two cubic solves
   /// interleaved (bitwise the same result as two build() calls, faster).
   static void build_pair(Spline kind, PiecewiseCubic& p, const double* pt, const double* pv,
@@ -48,6 +60,8 @@ class PiecewiseCubic {
   const double* t_ = nullptr;
   const double* v_ = nullptr;
   std::size_t m_ = 0;
+  bool newton_ = false;
+  bool right_closed_ = false;
   std::vector<double> b_, c_, d_;
 };
 
