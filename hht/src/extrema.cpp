@@ -143,8 +143,8 @@ ExtremaCounts find_extrema_general(const double* x, std::size_t n, const Extrema
   ExtremaCounts c;
   if (n == 0) return c;
   const bool tool_zeros = rule == ExtremaRule::emdm || rule == ExtremaRule::pyemd;
-  int last = 0;         // sign of the last non-zero difference
-  std::size_t run = 0;  // first index of the current flat run
+  int last = 0;           // sign of the last non-zero difference
+  std::size_t run = 0;    // first index of the current flat run
   bool seen_run = false;  // a flat run (equal neighbours) was already met (PyEMD's debs[0])
   bool skip_run = false;  // the current flat run is PyEMD's ignored first one
   // PyEMD judges a flat run that starts at sample 0 by d[-1], the last difference.

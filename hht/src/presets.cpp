@@ -10,8 +10,8 @@
 namespace sift::hht {
 namespace {
 
-constexpr std::array<std::string_view, 6> kNames = {"default", "rilling", "pyemd", "libeemd",
-                                                    "emd",     "matlab"};
+constexpr std::array<std::string_view, 6> kNames = {"default", "rilling", "pyemd",
+                                                    "libeemd", "emd",     "matlab"};
 
 }  // namespace
 

@@ -21,7 +21,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <cstdio>
 #include <limits>
 
 #include "simd.hpp"
@@ -430,8 +429,8 @@ bool build_envelopes(const double* h, Workspace& ws, const ExtremaCounts& c,
     one(ws.upper_env, ku, up);
     one(ws.lower_env, kl, lo);
   } else if (ku == kl) {
-    PiecewiseCubic::build_pair(ku, ws.upper_env, up.knots_t(), up.knots_v(), up.count,
-                               ws.lower_env, lo.knots_t(), lo.knots_v(), lo.count);
+    PiecewiseCubic::build_pair(ku, ws.upper_env, up.knots_t(), up.knots_v(), up.count, ws.lower_env,
+                               lo.knots_t(), lo.knots_v(), lo.count);
   } else {
     ws.upper_env.build(ku, up.knots_t(), up.knots_v(), up.count);
     ws.lower_env.build(kl, lo.knots_t(), lo.knots_v(), lo.count);
@@ -543,9 +542,6 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
         break;
       }
     }
-    if (so.rule == StopRule::s_number && std::getenv("SIFT_DEBUG")) {
-      std::fprintf(stderr, "  it %u max %zu min %zu zc %zu S %u\n", k + 1, c.maxima + 2, c.minima + 2, c.zero_crossings, s_run);
-    }
     if (so.rule == StopRule::s_number) {
       // libeemd 1.4.1: the counts of maxima, minima and zero crossings moved by at most one in
       // all since the last sifting, S times in a row, and then an IMF (the first sifting has
@@ -581,8 +577,8 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
       case StopRule::rilling: {
         const PassOut p = fused_pass<PassKind::rilling>(cur, next, ws, so.theta1, so.theta2, cn);
         // emd.m: stop = ~((mean(sx > sd) > tol | any(sx > sd2)) ...) && ~(|nzm - nem| > 1)
-        const bool small = !(static_cast<double>(p.over1) / static_cast<double>(n) > so.alpha ||
-                             p.over2 > 0);
+        const bool small =
+            !(static_cast<double>(p.over1) / static_cast<double>(n) > so.alpha || p.over2 > 0);
         if (small && count_gap(c) <= 1) {
           why = SiftStop::rilling;  // emd.m keeps the signal whose mean passed the test
         }
@@ -590,15 +586,6 @@ SiftResult sift_imf(const double* r, double* imf, Workspace& ws, const EmdOption
       }
       case StopRule::pyemd: {
         const PassOut p = fused_pass<PassKind::pyemd>(cur, next, ws, 0.0, 0.0, cn);
-        if (std::getenv("SIFT_DEBUG")) {
-          const KnotBuffer& up = ws.upper[ws.cur]; const KnotBuffer& lo = ws.lower[ws.cur];
-          bool mneg = false, mpos = false;
-          for (std::size_t i = 0; i < up.count; ++i) mneg |= up.knots_v()[i] < 0.0;
-          for (std::size_t i = 0; i < lo.count; ++i) mpos |= lo.knots_v()[i] > 0.0;
-          std::fprintf(stderr, " check %d svar %.17g std %.17g er %.17g ext %zu zc %zu %d %d nk %zu %zu\n",
-                       (int)pyemd_check_imf(ws, p, so), p.d2 / (p.hmax - p.hmin), p.q2, p.d2 / p.h2,
-                       cn.extrema(), cn.zero_crossings, (int)mneg, (int)mpos, up.count, lo.count);
-        }
         if (pyemd_check_imf(ws, p, so) && count_gap(cn) < 2) {
           why = SiftStop::pyemd;
           stop_after = true;

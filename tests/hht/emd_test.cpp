@@ -127,7 +127,7 @@ TEST(EmdTest, PureToneGivesOneImf) {
   ASSERT_EQ(d.size(), 1U);
   EXPECT_EQ(d.stop, DecompositionStop::few_extrema);
   EXPECT_LT(d.residual.cwiseAbs().maxCoeff(), 1e-15);
-  EXPECT_EQ(d.stats[0].stop, SiftStop::s_number);
+  EXPECT_EQ(d.stats[0].stop, SiftStop::fix_h);
   EXPECT_EQ(d.stats[0].maxima, 31U);  // the peak at sample 0 is an end, not an extremum
   EXPECT_EQ(d.stats[0].minima, 32U);
   EXPECT_NEAR(d.stats[0].energy_share, 1.0, 1e-15);
@@ -277,12 +277,22 @@ TEST(EmdTest, StopRulesAreRecorded) {
   EXPECT_EQ(sd.stats[0].stop, SiftStop::cauchy_sd);
   const Decomposition ri = emd(x, preset("rilling"));
   EXPECT_EQ(ri.stats[0].stop, SiftStop::rilling);
-  const Decomposition sn = emd(x);
+  const Decomposition fh = emd(x, {.sifting = {.rule = StopRule::fix_h}});
+  EXPECT_EQ(fh.stats[0].stop, SiftStop::fix_h);
+  EXPECT_GE(fh.stats[0].siftings, 4U);
+  // An IMF's extrema and zero crossings differ by at most one under the FIX_H rule...
+  const auto e = fh.stats[0].maxima + fh.stats[0].minima;
+  EXPECT_LE(std::max(e, fh.stats[0].zero_crossings) - std::min(e, fh.stats[0].zero_crossings), 1U);
+  // ... and under the S-number, which also needs S + 1 counts in a row that move by at most
+  // one: at least S siftings.
+  const Decomposition sn = emd(x, {.sifting = {.rule = StopRule::s_number, .s_number = 4}});
   EXPECT_EQ(sn.stats[0].stop, SiftStop::s_number);
   EXPECT_GE(sn.stats[0].siftings, 4U);
-  // An IMF's extrema and zero crossings differ by at most one under the S-number rule.
-  const auto e = sn.stats[0].maxima + sn.stats[0].minima;
-  EXPECT_LE(std::max(e, sn.stats[0].zero_crossings) - std::min(e, sn.stats[0].zero_crossings), 1U);
+  const auto es = sn.stats[0].maxima + sn.stats[0].minima;
+  EXPECT_LE(std::max(es, sn.stats[0].zero_crossings) - std::min(es, sn.stats[0].zero_crossings),
+            1U);
+  const Decomposition py = emd(x, preset("pyemd"));
+  EXPECT_EQ(py.stats[0].stop, SiftStop::pyemd);
 }
 
 TEST(EmdTest, ImfCountConventions) {
@@ -325,8 +335,11 @@ TEST(EmdTest, PresetsMatchTheirDocumentation) {
   EXPECT_EQ(preset("libeemd").sifting.max_siftings, 50U);
   EXPECT_EQ(preset("matlab").max_imfs, 10U);
   EXPECT_EQ(preset("matlab").max_energy_ratio_db, 20.0);
-  EXPECT_EQ(preset("pyemd").sifting.max_siftings, 1000U);
-  EXPECT_EQ(preset_names().size(), 5U);
+  EXPECT_EQ(preset("pyemd").sifting.max_siftings, 999U);  // MAX_ITERATION 1000 breaks first
+  EXPECT_EQ(preset("pyemd").sifting.rule, StopRule::pyemd);
+  EXPECT_EQ(preset("emd").boundary, Boundary::reflect_extrema);
+  EXPECT_EQ(preset("emd").sifting.sd_threshold, 0.1);
+  EXPECT_EQ(preset_names().size(), 6U);
   const auto x = test_signal(512);
   for (auto name : preset_names()) {
     const Decomposition d = emd(x, preset(name));

@@ -38,7 +38,8 @@ void apply_stop_rule(const std::string& spec, hht::SiftingOptions& s) {
   const auto colon = spec.find(':');
   const auto usage = [&] {
     return InputError(fmt::format(
-        "--stop '{}': write fixed:N, snumber:S, sd:THRESHOLD or rilling:THETA1,THETA2,ALPHA",
+        "--stop '{}': write fixed:N, snumber:S, fixh:S, sd:THRESHOLD, rilling:THETA1,THETA2,ALPHA "
+        "or pyemd:STD_THR",
         spec));
   };
   if (colon == std::string::npos || colon + 1 == spec.size()) throw usage();
@@ -52,6 +53,12 @@ void apply_stop_rule(const std::string& spec, hht::SiftingOptions& s) {
   } else if (kind == "snumber" && whole) {
     s.rule = hht::StopRule::s_number;
     s.s_number = static_cast<unsigned>(v[0]);
+  } else if (kind == "fixh" && whole) {
+    s.rule = hht::StopRule::fix_h;
+    s.s_number = static_cast<unsigned>(v[0]);
+  } else if (kind == "pyemd" && v.size() == 1) {
+    s.rule = hht::StopRule::pyemd;
+    s.sd_threshold = v[0];
   } else if (kind == "sd" && v.size() == 1) {
     s.rule = hht::StopRule::cauchy_sd;
     s.sd_threshold = v[0];
@@ -81,12 +88,17 @@ E pick(const std::string& option, const std::string& value,
 void add_emd_options(CLI::App* cmd, EmdArgs& a, const std::string& method_flag) {
   cmd->add_option(method_flag, a.method, "Decomposition: emd | eemd | ceemdan | iceemdan");
   cmd->add_option("--preset", a.preset,
-                  "EMD settings of another tool: default | rilling | pyemd | libeemd | matlab "
+                  "EMD settings of another tool: default | rilling (emd.m) | pyemd (PyEMD "
+                  "1.10.2) | libeemd (1.4.1) | emd (the emd package 0.4) | matlab "
                   "(docs/conventions-emd.md); the options below override it");
   cmd->add_option("--max-imfs", a.max_imfs,
                   "Most IMFs (default: the preset's; 0 = floor(log2 n) - 1)");
   cmd->add_option("--stop", a.stop,
-                  "Sifting stop: fixed:10 | snumber:4 | sd:0.2 | rilling:0.05,0.5,0.05");
+                  "Sifting stop: fixed:10 | snumber:4 (Huang 2003, libeemd) | fixh:4 (emd.m FIX_H) "
+                  "| sd:0.2 | rilling:0.05,0.5,0.05 | pyemd:0.2");
+  cmd->add_option("--max-siftings", a.max_siftings,
+                  "Cap on the siftings of one IMF (default: the preset's)")
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--spline", a.spline, "Envelope spline: not-a-knot | natural | pchip | akima");
   cmd->add_option("--boundary", a.boundary, "mirror | linear | none | antisymmetric");
   cmd->add_option("--ensemble", a.ensemble, "Ensemble size (eemd/ceemdan/iceemdan)")
@@ -100,6 +112,7 @@ void add_emd_options(CLI::App* cmd, EmdArgs& a, const std::string& method_flag) 
 hht::EmdOptions emd_options(const EmdArgs& a) {
   hht::EmdOptions eo = hht::preset(a.preset);
   if (a.max_imfs) eo.max_imfs = *a.max_imfs;
+  if (a.max_siftings) eo.sifting.max_siftings = *a.max_siftings;
   if (!a.stop.empty()) apply_stop_rule(a.stop, eo.sifting);
   if (!a.spline.empty()) {
     eo.spline = pick<hht::Spline>("--spline", a.spline,

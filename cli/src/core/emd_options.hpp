@@ -26,8 +26,10 @@ struct EmdArgs {
   std::string method = "emd";  ///< emd | eemd | ceemdan | iceemdan
   std::string preset = "default";
   std::optional<std::size_t> max_imfs;
-  std::string stop;      ///< fixed:N | snumber:S | sd:T | rilling:T1,T2,A; empty = the preset's
-  std::string spline;    ///< not-a-knot | natural | pchip | akima; empty = the preset's
+  std::optional<unsigned> max_siftings;
+  std::string stop;    ///< fixed:N | snumber:S | fixh:S | sd:T | rilling:T1,T2,A | pyemd:T; empty =
+                       ///< the preset's
+  std::string spline;  ///< not-a-knot | natural | pchip | akima; empty = the preset's
   std::string boundary;  ///< mirror | linear | none | antisymmetric; empty = the preset's
   std::size_t ensemble = 100;
   double noise = 0.2;

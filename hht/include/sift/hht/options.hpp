@@ -53,15 +53,15 @@ enum class StopRule {
 
 struct SiftingOptions {
   StopRule rule = StopRule::fix_h;
-  unsigned fixed_siftings = 10;  ///< [1, inf), for StopRule::fixed
-  unsigned s_number = 4;         ///< [1, inf), for StopRule::s_number and fix_h
-  double sd_threshold = 0.2;     ///< (0, inf), for StopRule::cauchy_sd and pyemd (std_thr)
-  double theta1 = 0.05;          ///< (0, inf), for StopRule::rilling
-  double theta2 = 0.5;           ///< [theta1, inf), for StopRule::rilling
-  double alpha = 0.05;           ///< [0, 1], for StopRule::rilling
-  double svar_threshold = 0.001;          ///< (0, inf), for StopRule::pyemd (svar_thr)
-  double energy_ratio_threshold = 0.2;    ///< (0, inf), for StopRule::pyemd (energy_ratio_thr)
-  unsigned max_siftings = 50;    ///< [1, inf): cap under every rule
+  unsigned fixed_siftings = 10;         ///< [1, inf), for StopRule::fixed
+  unsigned s_number = 4;                ///< [1, inf), for StopRule::s_number and fix_h
+  double sd_threshold = 0.2;            ///< (0, inf), for StopRule::cauchy_sd and pyemd (std_thr)
+  double theta1 = 0.05;                 ///< (0, inf), for StopRule::rilling
+  double theta2 = 0.5;                  ///< [theta1, inf), for StopRule::rilling
+  double alpha = 0.05;                  ///< [0, 1], for StopRule::rilling
+  double svar_threshold = 0.001;        ///< (0, inf), for StopRule::pyemd (svar_thr)
+  double energy_ratio_threshold = 0.2;  ///< (0, inf), for StopRule::pyemd (energy_ratio_thr)
+  unsigned max_siftings = 50;           ///< [1, inf): cap under every rule
   /// Throws std::invalid_argument naming the field.
   void validate() const;
 };
