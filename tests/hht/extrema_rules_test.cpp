@@ -64,8 +64,8 @@ TEST(ExtremaRules, ZeroCrossings) {
   // Sift and libeemd count sign changes with zeros skipped; emd.m and PyEMD count products
   // x[i] x[i+1] < 0 plus one per run of exact zeros.
   const std::vector<double> x = {0.0, 1.0, 0.0, 1.0, -1.0, 0.0, 0.0, -1.0, 1.0};
-  EXPECT_EQ(find(x, ExtremaRule::sift).c.zero_crossings, 2U);   // 1 -> -1, -1 -> 1
-  EXPECT_EQ(find(x, ExtremaRule::emdm).c.zero_crossings, 5U);   // 2 products + 3 zero runs
+  EXPECT_EQ(find(x, ExtremaRule::sift).c.zero_crossings, 2U);  // 1 -> -1, -1 -> 1
+  EXPECT_EQ(find(x, ExtremaRule::emdm).c.zero_crossings, 5U);  // 2 products + 3 zero runs
   EXPECT_EQ(find(x, ExtremaRule::pyemd).c.zero_crossings, 5U);
 }
 

@@ -60,15 +60,15 @@ TEST_P(ReferencePreset, ReproducesTheTool) {
 
 INSTANTIATE_TEST_SUITE_P(
     Tools, ReferencePreset,
-    ::testing::Values(
-        Case{"noise_s1", "rilling", "emdm", {24, 18, 10, 10, 7, 14, 7, 8, 4, 6, 4}},
-        Case{"noise_s1", "pyemd", "pyemd", {27, 12, 11, 4, 3, 3, 2, 2, 3}},
-        Case{"noise_s1", "libeemd", "libeemd", {33, 38, 29, 10, 7, 10, 6, 4, 5, 5, 5}},
-        Case{"noise_s1", "emd", "quinn_sift", {}},
-        Case{"step_tone", "rilling", "emdm", {1, 22, 9, 2}},
-        Case{"step_tone", "pyemd", "pyemd", {2, 11, 11}},
-        Case{"step_tone", "libeemd", "libeemd", {5, 16, 4, 4, 5, 5, 5, 5, 5}},
-        Case{"step_tone", "emd", "quinn_sift", {}}),
+    ::testing::Values(Case{"noise_s1", "rilling", "emdm", {24, 18, 10, 10, 7, 14, 7, 8, 4, 6, 4}},
+                      Case{"noise_s1", "pyemd", "pyemd", {27, 12, 11, 4, 3, 3, 2, 2, 3}},
+                      Case{
+                          "noise_s1", "libeemd", "libeemd", {33, 38, 29, 10, 7, 10, 6, 4, 5, 5, 5}},
+                      Case{"noise_s1", "emd", "quinn_sift", {}},
+                      Case{"step_tone", "rilling", "emdm", {1, 22, 9, 2}},
+                      Case{"step_tone", "pyemd", "pyemd", {2, 11, 11}},
+                      Case{"step_tone", "libeemd", "libeemd", {5, 16, 4, 4, 5, 5, 5, 5, 5}},
+                      Case{"step_tone", "emd", "quinn_sift", {}}),
     [](const ::testing::TestParamInfo<Case>& i) {
       return std::string(i.param.signal) + "_" + i.param.preset;
     });

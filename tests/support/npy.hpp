@@ -36,8 +36,8 @@ inline NpyArray read_npy(const std::string& path) {
   }
   std::string header(header_len, '\0');
   in.read(header.data(), static_cast<std::streamsize>(header_len));
-  if (header.find("'<f8'") == std::string::npos || header.find("'fortran_order': False") ==
-                                                       std::string::npos) {
+  if (header.find("'<f8'") == std::string::npos ||
+      header.find("'fortran_order': False") == std::string::npos) {
     throw std::runtime_error(path + ": want little-endian float64 in C order");
   }
   const auto open = header.find('(', header.find("'shape'"));
