@@ -151,6 +151,23 @@ void diagnose(std::span<const double> x, Decomposition& d) {
   }
   const double exs = ex.sum();
   d.orthogonality_index = exs > 0.0 ? cross.sum() / exs : 0.0;
+  d.energy_leak = exs > 0.0 ? total / exs : 0.0;
+  // emd.m's io() needs each pair's |<c_j, c_k>|: the Gram matrix (one GEMM, K^2 n / 2).
+  double pairs = 0.0;
+  if (kk > 0 && exs > 0.0) {
+    const Eigen::MatrixXd g = d.imfs.transpose() * d.imfs;
+    const Eigen::VectorXd gr = d.imfs.transpose() * d.residual;
+    for (Eigen::Index j = 0; j < g.cols(); ++j) {
+      for (Eigen::Index k = 0; k < j; ++k) pairs += std::abs(g(k, j));
+    }
+    pairs += gr.cwiseAbs().sum();
+  }
+  d.orthogonality_emdm = exs > 0.0 ? pairs / exs : 0.0;  // 1/2 of the sum over ordered pairs
+  d.non_imfs = 0;
+  for (const ImfStats& st : d.stats) {
+    const std::size_t e = st.maxima + st.minima, z = st.zero_crossings;
+    d.non_imfs += static_cast<std::size_t>((e > z ? e - z : z - e) > 1);
+  }
   const double err = std::sqrt(err2.sum());
   d.reconstruction_error = exs > 0.0 ? err / std::sqrt(exs) : err;
 }

@@ -40,6 +40,9 @@ nlohmann::json summary_json(const hht::Decomposition& d, const Args& a, std::siz
                     {"maxima", s.maxima},
                     {"minima", s.minima},
                     {"zero_crossings", s.zero_crossings},
+                    {"is_imf", (s.maxima + s.minima > s.zero_crossings
+                                    ? s.maxima + s.minima - s.zero_crossings
+                                    : s.zero_crossings - s.maxima - s.minima) <= 1},
                     {"energy_share", s.energy_share}});
   }
   nlohmann::json params = nlohmann::json::object();
@@ -53,6 +56,13 @@ nlohmann::json summary_json(const hht::Decomposition& d, const Args& a, std::siz
           {"stop", std::string(hht::to_string(d.stop))},
           {"all_converged", d.all_converged()},
           {"orthogonality_index", d.orthogonality_index},
+          {"orthogonality_index_definition",
+           "Huang et al. 1998: sum_{j!=k} <c_j,c_k> / sum x^2 over IMFs and residue (signed)"},
+          {"orthogonality_emdm", d.orthogonality_emdm},
+          {"orthogonality_emdm_definition",
+           "emd.m io(): 0.5 sum_{j!=k} |<c_j,c_k>| / sum x^2 over IMFs and residue"},
+          {"energy_leak", d.energy_leak},
+          {"non_imfs", d.non_imfs},
           {"reconstruction_error", d.reconstruction_error},
           {"elapsed_s", seconds},
           {"imfs", imfs},

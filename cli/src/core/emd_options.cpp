@@ -132,6 +132,28 @@ hht::EmdOptions emd_options(const EmdArgs& a) {
   return eo;
 }
 
+void warn_if_suspect(const hht::Decomposition& d, const Globals& g) {
+  if (g.quiet) return;
+  if (d.energy_leak > 1.5) {
+    fmt::print(stderr,
+               "sift: warning: energy leak {:.2f} (sum of component energies over the signal's): "
+               "IMFs cancel each other; try --preset rilling or --stop rilling:0.05,0.5,0.05\n",
+               d.energy_leak);
+  }
+  std::size_t capped = 0, first = 0;
+  for (std::size_t k = 0; k < d.stats.size(); ++k) {
+    if (!d.stats[k].converged) {
+      if (capped++ == 0) first = k;
+    }
+  }
+  if (capped > 0) {
+    fmt::print(stderr,
+               "sift: warning: {} IMF(s) hit the sifting cap (first: IMF {} after {} siftings) "
+               "without meeting the stop rule; raise --max-siftings or try --stop sd:0.2\n",
+               capped, first + 1, d.stats[first].siftings);
+  }
+}
+
 hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const Globals& g) {
   enum class Kind { emd, eemd, ceemdan, iceemdan };
   const Kind kind = pick<Kind>("--method", a.method,
@@ -140,7 +162,11 @@ hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const 
                                 {"ceemdan", Kind::ceemdan},
                                 {"iceemdan", Kind::iceemdan}});
   const hht::EmdOptions eo = emd_options(a);
-  if (kind == Kind::emd) return hht::emd(x, eo);
+  if (kind == Kind::emd) {
+    hht::Decomposition d = hht::emd(x, eo);
+    warn_if_suspect(d, g);
+    return d;
+  }
   // The progress callback counts members (EEMD) or members x stages; the bar's total is an
   // upper bound for the latter (the automatic IMF count).
   std::size_t stages = 1;
@@ -157,6 +183,7 @@ hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const 
                          : kind == Kind::ceemdan ? hht::ceemdan(x, o)
                                                  : hht::iceemdan(x, o);
   bar.finish();
+  warn_if_suspect(d, g);
   return d;
 }
 

@@ -43,7 +43,11 @@ void add_emd_options(CLI::App* cmd, EmdArgs& a, const std::string& method_flag =
 /// The EMD options the arguments select (preset, then overrides), validated; InputError on a
 /// malformed value.
 [[nodiscard]] hht::EmdOptions emd_options(const EmdArgs& a);
-/// Decomposes x with the chosen method; ensembles draw a progress bar unless quiet.
+/// One warning line each (unless quiet) when the energy leak exceeds 1.5 or IMFs hit the
+/// sifting cap, saying what to try.
+void warn_if_suspect(const hht::Decomposition& d, const Globals& g);
+/// Decomposes x with the chosen method (warn_if_suspect on the result); ensembles draw a
+/// progress bar unless quiet.
 [[nodiscard]] hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a,
                                            const Globals& g);
 

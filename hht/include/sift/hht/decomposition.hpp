@@ -66,6 +66,14 @@ struct Decomposition {
   /// Huang et al. (1998) orthogonality index over IMFs and residue:
   /// sum_{j != k} <c_j, c_k> / sum x^2 (0 for a zero signal).
   double orthogonality_index = 0.0;
+  /// emd.m's io(): (1/2) sum_{j != k} |<c_j, c_k>| / sum x^2 over IMFs and residue (absolute
+  /// values, so cancelling pairs cannot hide each other; 0 for a zero signal).
+  double orthogonality_emdm = 0.0;
+  /// Energy leak: sum over IMFs and residue of ||c||^2, over ||x||^2. 1 for orthogonal
+  /// components; well above 1 means components that cancel each other (0 for a zero signal).
+  double energy_leak = 0.0;
+  /// IMFs whose extrema and zero crossings differ by more than one (not IMFs by Huang's count).
+  std::size_t non_imfs = 0;
   /// ||x - (sum imfs + residual)||_2 / ||x||_2 (absolute if x == 0).
   double reconstruction_error = 0.0;
 
