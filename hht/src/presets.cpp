@@ -42,6 +42,7 @@ EmdOptions preset(std::string_view name) {
     // knots natural), nbsym 2, extrema 'simple', check_imf with svar_thr 0.001, std_thr 0.2,
     // energy_ratio_thr 0.2 and |extrema - zero crossings| < 2, MAX_ITERATION 1000 (at most 999
     // siftings), end_condition range_thr 0.001 and total_power_thr 0.005, max_imf -1.
+    o.amplitude_floor = 0.0;
     o.max_imfs = kUnlimitedImfs;
     o.sifting = {.rule = StopRule::pyemd,
                  .sd_threshold = 0.2,
@@ -59,6 +60,7 @@ EmdOptions preset(std::string_view name) {
   if (name == "libeemd") {
     // libeemd 1.4.1 emd() with pyeemd's defaults: S-number 4 (stable counts, then an IMF),
     // num_siftings 50, end samples as knots with linear extrapolation, floor(log2 n) rows.
+    o.amplitude_floor = 0.0;
     o.max_imfs = 0;
     o.sifting = {.rule = StopRule::s_number, .s_number = 4, .max_siftings = 50};
     o.spline = Spline::not_a_knot;
@@ -71,6 +73,7 @@ EmdOptions preset(std::string_view name) {
     // max_iters 1000, splrep envelopes (not-a-knot) over get_padded_extrema (pad_width 2,
     // reflected positions, repeated values), strict extrema, sift_thresh 1e-8, the trend as
     // the last IMF.
+    o.amplitude_floor = 0.0;
     o.max_imfs = kUnlimitedImfs;
     o.sifting = {.rule = StopRule::cauchy_sd, .sd_threshold = 0.1, .max_siftings = 1000};
     o.spline = Spline::not_a_knot;
@@ -82,6 +85,7 @@ EmdOptions preset(std::string_view name) {
   if (name == "matlab") {
     // MATLAB emd (R2018a+): SiftRelativeTolerance 0.2 (Cauchy), SiftMaxIterations 100,
     // MaxNumIMF 10, MaxEnergyRatio 20, Interpolation 'spline'.
+    o.amplitude_floor = 0.0;
     o.max_imfs = 10;
     o.sifting = {.rule = StopRule::cauchy_sd, .sd_threshold = 0.2, .max_siftings = 100};
     o.spline = Spline::not_a_knot;

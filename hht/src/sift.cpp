@@ -633,7 +633,13 @@ std::size_t auto_imf_count(std::size_t n) noexcept {
 
 std::size_t imf_cap(std::size_t n, std::size_t max_imfs) noexcept {
   if (n <= 3) return 0;
-  return max_imfs == 0 ? auto_imf_count(n) : max_imfs;
+  if (max_imfs == 0) return auto_imf_count(n);
+  // "Unlimited" still ends: a residue whose envelope mean is almost all of it (two tones of
+  // very unequal amplitude, for one) can give IMF after IMF of nothing, each leaving the
+  // residue as it was, without end (emd.m and PyEMD loop there too). Ten times the automatic
+  // count is far beyond any decomposition that means something.
+  const std::size_t hard = 10 * (auto_imf_count(n) + 1);
+  return std::min(max_imfs, hard);
 }
 
 double sum_squares(const double* x, std::size_t n) noexcept {

@@ -63,7 +63,8 @@ ExtremaCounts scan_into(const double* x, Workspace& ws) noexcept;
 
 /// The automatic IMF count for n samples: floor(log2 n) - 1, 0 for n <= 3.
 [[nodiscard]] std::size_t auto_imf_count(std::size_t n) noexcept;
-/// max_imfs resolved for n samples (0 -> automatic; kUnlimitedImfs stays).
+/// max_imfs resolved for n samples (0 -> automatic), never above 10 (floor(log2 n)): even
+/// "unlimited" ends.
 [[nodiscard]] std::size_t imf_cap(std::size_t n, std::size_t max_imfs) noexcept;
 
 /// Where decompose() writes the IMFs, one column of n samples at a time.

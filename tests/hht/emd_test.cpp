@@ -125,10 +125,11 @@ TEST(EmdTest, PureToneGivesOneImf) {
   const auto x = tone(n, 1.0 / 32.0, 1.0, M_PI / 2.0);
   const Decomposition d = emd(x);
   ASSERT_EQ(d.size(), 1U);
-  EXPECT_EQ(d.stop, DecompositionStop::few_extrema);
+  EXPECT_EQ(d.stop, DecompositionStop::small_residue);  // the residue is 0: below the floor
   EXPECT_LT(d.residual.cwiseAbs().maxCoeff(), 1e-15);
-  EXPECT_EQ(d.stats[0].stop, SiftStop::fix_h);
-  EXPECT_EQ(d.stats[0].maxima, 31U);  // the peak at sample 0 is an end, not an extremum
+  EXPECT_EQ(d.stats[0].stop, SiftStop::rilling);
+  EXPECT_EQ(d.stats[0].siftings, 0U);  // already an IMF: the default sifts it not at all
+  EXPECT_EQ(d.stats[0].maxima, 31U);   // the peak at sample 0 is an end, not an extremum
   EXPECT_EQ(d.stats[0].minima, 32U);
   EXPECT_NEAR(d.stats[0].energy_share, 1.0, 1e-15);
 }
@@ -157,7 +158,9 @@ double rilling_flandrin_c(double a, double f) {
   const auto x2 = tone(n, f * f1, a, M_PI / 2.0 + 0.7);
   const auto x = sift::test::add(x1, x2);
   const Decomposition d =
-      emd(x, {.max_imfs = 1, .sifting = {.rule = StopRule::fixed, .fixed_siftings = 10}});
+      emd(x, {.max_imfs = 1,
+              .sifting = {.rule = StopRule::fixed, .fixed_siftings = 10},
+              .spline = Spline::not_a_knot});  // the paper's setting: cubic splines
   const auto imf1 = column(d, 0);
   const std::size_t lo = 400, hi = n - 400;
   double e = 0.0, s = 0.0;
@@ -350,3 +353,79 @@ TEST(EmdTest, PresetsMatchTheirDocumentation) {
 }
 
 }  // namespace
+
+namespace {
+
+// The battery signals of the default's choice (tests/battery/emd_battery.py) that broke the
+// old default: issue #13's 50 Hz sine followed by 0.3 sin 2 pi 200 t, and a 100 Hz tone with
+// 400 Hz bursts switched on and off abruptly.
+std::vector<double> intermittent() {
+  std::vector<double> x(16000);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double t = static_cast<double>(i) / 2000.0;
+    x[i] = t < 4.0 ? std::sin(2.0 * M_PI * 50.0 * t) : 0.3 * std::sin(2.0 * M_PI * 200.0 * t);
+  }
+  return x;
+}
+
+std::vector<double> bursts() {
+  std::vector<double> x(4000);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double t = static_cast<double>(i) / 1000.0;
+    x[i] = std::sin(2.0 * M_PI * 100.0 * t) +
+           (std::fmod(t, 1.0) < 0.2 ? 0.5 * std::sin(2.0 * M_PI * 400.0 * t) : 0.0);
+  }
+  return x;
+}
+
+}  // namespace
+
+TEST(EmdDefault, DoesNotInventModes) {
+  // Already an IMF (a sine then a smaller, faster one): one IMF equal to the signal, nothing
+  // that cancels, as emd.m gives. The old default (fix_h 4, cubic) gave 7 IMFs with a leak of
+  // 2.12 and an orthogonality index of -1.1 here.
+  const auto x = intermittent();
+  const Decomposition d = emd(x);
+  ASSERT_EQ(d.size(), 1U);
+  EXPECT_EQ(d.stats[0].siftings, 0U);
+  EXPECT_NEAR(d.energy_leak, 1.0, 1e-12);
+  EXPECT_LT(d.residual.cwiseAbs().maxCoeff(), 1e-12);
+  const Decomposition old = emd(
+      x, {.sifting = {.rule = StopRule::fix_h, .max_siftings = 50}, .spline = Spline::not_a_knot});
+  EXPECT_GT(old.energy_leak, 1.5);  // the failure the default must not have
+  EXPECT_LT(old.orthogonality_index, -0.5);
+}
+
+TEST(EmdDefault, NoCancellingModesAtAbruptBursts) {
+  // Cubic envelopes overshoot where the bursts switch; with Rilling's stop they leak 4.2 here.
+  // The default's shape-preserving envelopes keep the components' energies to the signal's.
+  const auto x = bursts();
+  const Decomposition d = emd(x);
+  EXPECT_LT(d.energy_leak, 1.1);
+  EXPECT_LT(d.orthogonality_emdm, 0.1);
+  const Decomposition cubic = emd(x, {.spline = Spline::not_a_knot});
+  EXPECT_GT(cubic.energy_leak, 1.5);
+}
+
+TEST(EmdDefault, DiagnosticsAgreeWithTheirDefinitions) {
+  // energy_leak = sum ||c||^2 / ||x||^2 and emd.m's io() = 1/2 sum_{j != k} |<c_j, c_k>| /
+  // sum x^2, against sums written out here.
+  const auto x = test_signal(2000);
+  const Decomposition d = emd(x, {.sifting = {.rule = StopRule::fixed}});
+  const auto k = static_cast<Eigen::Index>(d.size());
+  Eigen::MatrixXd c(d.imfs.rows(), k + 1);
+  c.leftCols(k) = d.imfs;
+  c.col(k) = d.residual;
+  double ex = 0.0;
+  for (double v : x) ex += v * v;
+  const Eigen::MatrixXd g = c.transpose() * c;
+  double pairs = 0.0;
+  for (Eigen::Index i = 0; i <= k; ++i) {
+    for (Eigen::Index j = 0; j <= k; ++j) {
+      if (i != j) pairs += std::abs(g(i, j));
+    }
+  }
+  EXPECT_NEAR(d.energy_leak, g.trace() / ex, 1e-12);
+  EXPECT_NEAR(d.orthogonality_emdm, 0.5 * pairs / ex, 1e-12);
+  EXPECT_GE(d.orthogonality_emdm, std::abs(d.orthogonality_index) / 2.0 - 1e-12);
+}

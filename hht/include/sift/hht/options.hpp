@@ -12,9 +12,10 @@ namespace sift::hht {
 
 /// Interpolant through the extrema that makes an envelope.
 enum class Spline {
-  not_a_knot,  ///< cubic spline, not-a-knot ends (MATLAB `spline`, emd.m, libeemd); default
+  not_a_knot,  ///< cubic spline, not-a-knot ends (MATLAB `spline`, emd.m, libeemd, PyEMD)
   natural,     ///< cubic spline, zero second derivative at both ends
-  pchip,       ///< shape-preserving piecewise cubic Hermite (Fritsch-Carlson, MATLAB `pchip`)
+  pchip,       ///< shape-preserving piecewise cubic Hermite (Fritsch-Carlson, MATLAB `pchip`);
+               ///< default (docs/conventions-emd.md, "Choosing the default")
   akima,       ///< Akima (1970) piecewise cubic: reproduces straight lines, little overshoot
 };
 
@@ -52,7 +53,7 @@ enum class StopRule {
 };
 
 struct SiftingOptions {
-  StopRule rule = StopRule::fix_h;
+  StopRule rule = StopRule::rilling;
   unsigned fixed_siftings = 10;         ///< [1, inf), for StopRule::fixed
   unsigned s_number = 4;                ///< [1, inf), for StopRule::s_number and fix_h
   double sd_threshold = 0.2;            ///< (0, inf), for StopRule::cauchy_sd and pyemd (std_thr)
@@ -61,7 +62,7 @@ struct SiftingOptions {
   double alpha = 0.05;                  ///< [0, 1], for StopRule::rilling
   double svar_threshold = 0.001;        ///< (0, inf), for StopRule::pyemd (svar_thr)
   double energy_ratio_threshold = 0.2;  ///< (0, inf), for StopRule::pyemd (energy_ratio_thr)
-  unsigned max_siftings = 50;           ///< [1, inf): cap under every rule
+  unsigned max_siftings = 100;          ///< [1, inf): cap under every rule
   /// Throws std::invalid_argument naming the field.
   void validate() const;
 };
@@ -85,19 +86,21 @@ inline constexpr std::size_t kUnlimitedImfs = std::numeric_limits<std::size_t>::
 struct EmdOptions {
   /// [0, inf]. 0 = automatic: at most floor(log2 n) - 1 IMFs, so that IMFs + residue make
   /// floor(log2 n) components (libeemd's emd_num_imfs); n <= 3 always gives 0 IMFs.
-  /// kUnlimitedImfs: no cap. The decomposition may stop earlier (see below).
+  /// kUnlimitedImfs: no cap but a safety one, 10 floor(log2 n) IMFs (sifting can go on
+  /// without end on residues whose envelope mean is nearly all of them). The decomposition may
+  /// stop earlier (see below).
   std::size_t max_imfs = 0;
   SiftingOptions sifting{};
-  Spline spline = Spline::not_a_knot;
+  Spline spline = Spline::pchip;
   Boundary boundary = Boundary::mirror;
   unsigned mirror_extrema = 2;     ///< [1, 64]: N for Boundary::mirror / antisymmetric
   bool parabolic_extrema = false;  ///< refine strict extrema by a parabola through 3 samples
   /// [0, inf) dB. 0 disables. Otherwise the decomposition stops once
   /// 10 log10(sum x^2 / sum r^2) exceeds it (MATLAB's MaxEnergyRatio, default 20 there).
   double max_energy_ratio_db = 0.0;
-  /// [0, 1). 0 disables. The decomposition stops before an IMF whose residue has
+  /// [0, 1); default 1e-10. 0 disables. The decomposition stops before an IMF whose residue has
   /// max |r| < amplitude_floor * max |x| (emd.m: 1e-10, "too small amplitude").
-  double amplitude_floor = 0.0;
+  double amplitude_floor = 1e-10;
   /// [0, inf), in the units of x. 0 disables. The decomposition stops after an IMF that leaves
   /// max r - min r < range_threshold (PyEMD's range_thr, 0.001 there).
   double range_threshold = 0.0;
