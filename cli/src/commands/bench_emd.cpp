@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// `sift bench emd`: EMD of white noise (10 fixed siftings per IMF, the automatic IMF count)
-// against FFTW's r2c (FFTW_ESTIMATE plan) on the same signal, in the same run. Prints, per N,
-// both times, their ratio and the nanoseconds per sample per sifting, then the exponent of EMD
-// time against N (least squares on log-log). --json gives the records.
+// `sift bench emd`: EMD of white noise (10 fixed siftings per IMF, the automatic IMF count, or
+// the settings of --preset NAME[,NAME...]) against FFTW's r2c (FFTW_ESTIMATE plan) on the same
+// signal, in the same run. Prints, per preset and N, both times, their ratio and the
+// nanoseconds per sample per sifting (the presets sift as often as their tools do, so this is
+// the cost of one sifting), then the exponent of EMD time against N (least squares on log-log).
+// --json gives the records.
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -10,7 +12,9 @@
 #include <cmath>
 #include <complex>
 #include <random>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/bench_util.hpp"
@@ -19,6 +23,7 @@
 #include "io/writers.hpp"
 #include "sift/fft/plan.hpp"
 #include "sift/hht/emd.hpp"
+#include "sift/hht/presets.hpp"
 
 namespace {
 
@@ -26,19 +31,17 @@ namespace hht = sift::hht;
 
 struct Args {
   std::vector<std::size_t> sizes = {10000, 100000, 1000000};
+  std::vector<std::string> presets;  ///< empty: 10 fixed siftings
   sift::cli::BenchOutputArgs out;
 };
 
 using sift::cli::best_time;
 
-void run(const Args& a, const sift::cli::Globals& g) {
-  nlohmann::json records = nlohmann::json::array();
+// One setting (a preset, or the fixed-10 reference) over every size.
+void run_one(const Args& a, const sift::cli::Globals& g, const std::string& label,
+             const hht::EmdOptions& opts, nlohmann::json& records) {
   std::vector<double> logn, logt;
-  if (!g.quiet) {
-    fmt::print("{:>9} {:>11} {:>11} {:>9} {:>18} {:>9}\n", "n", "emd_s", "fft_s", "ratio",
-               "ns/sample/sifting", "siftings");
-  }
-  const hht::EmdOptions opts{.sifting = {.rule = hht::StopRule::fixed, .fixed_siftings = 10}};
+  const std::size_t first = records.size();
   for (std::size_t n : a.sizes) {
     if (n < 16) throw sift::cli::InputError(fmt::format("--sizes: {} is below 16", n));
     std::mt19937_64 gen(20240607);
@@ -58,7 +61,8 @@ void run(const Args& a, const sift::cli::Globals& g) {
     std::vector<std::complex<double>> spec(plan.spectrum_size());
     const double fft_s = best_time([&] { plan.forward(x, spec); }, a.out.min_time);
     const double ns = emd_s * 1e9 / (static_cast<double>(n) * static_cast<double>(siftings));
-    records.push_back({{"n", n},
+    records.push_back({{"setting", label},
+                       {"n", n},
                        {"emd_s", emd_s},
                        {"fft_s", fft_s},
                        {"ratio_to_fft", emd_s / fft_s},
@@ -68,8 +72,8 @@ void run(const Args& a, const sift::cli::Globals& g) {
     logn.push_back(std::log(static_cast<double>(n)));
     logt.push_back(std::log(emd_s));
     if (!g.quiet) {
-      fmt::print("{:>9} {:>11.6f} {:>11.6f} {:>9.1f} {:>18.2f} {:>9}\n", n, emd_s, fft_s,
-                 emd_s / fft_s, ns, siftings);
+      fmt::print("{:>10} {:>9} {:>11.6f} {:>11.6f} {:>9.1f} {:>18.2f} {:>9}\n", label, n, emd_s,
+                 fft_s, emd_s / fft_s, ns, siftings);
     }
   }
   double exponent = 0.0;
@@ -88,8 +92,30 @@ void run(const Args& a, const sift::cli::Globals& g) {
     }
     exponent = sxy / sxx;
   }
-  for (auto& r : records) r["time_exponent"] = exponent;
-  if (!g.quiet) fmt::print("time ~ N^{:.3f}\n", exponent);
+  for (std::size_t i = first; i < records.size(); ++i) records[i]["time_exponent"] = exponent;
+  if (!g.quiet) fmt::print("{:>10} time ~ N^{:.3f}\n", label, exponent);
+}
+
+void run(const Args& a, const sift::cli::Globals& g) {
+  nlohmann::json records = nlohmann::json::array();
+  std::vector<std::pair<std::string, hht::EmdOptions>> settings;
+  for (const std::string& p : a.presets) {
+    try {
+      settings.emplace_back(p, hht::preset(p));
+    } catch (const std::invalid_argument& e) {
+      throw sift::cli::InputError(fmt::format("--preset '{}': {}", p, e.what()));
+    }
+  }
+  if (settings.empty()) {
+    settings.emplace_back(
+        "fixed10", hht::EmdOptions{.sifting = {.rule = hht::StopRule::fixed, .fixed_siftings = 10},
+                                   .spline = hht::Spline::not_a_knot});
+  }
+  if (!g.quiet) {
+    fmt::print("{:>10} {:>9} {:>11} {:>11} {:>9} {:>18} {:>9}\n", "setting", "n", "emd_s", "fft_s",
+               "ratio", "ns/sample/sifting", "siftings");
+  }
+  for (const auto& [label, opts] : settings) run_one(a, g, label, opts, records);
   sift::cli::write_bench_records(a.out, records);
 }
 
@@ -98,6 +124,10 @@ void setup(CLI::App& bench, sift::cli::Globals& g) {
       "emd", "EMD of white noise (10 siftings per IMF) against FFTW r2c on the same signal");
   auto a = std::make_shared<Args>();
   cmd->add_option("--sizes", a->sizes, "Signal lengths")->delimiter(',');
+  cmd->add_option("--preset", a->presets,
+                  "Time these presets' own settings instead of 10 fixed siftings "
+                  "(default,rilling,pyemd,libeemd,emd,matlab)")
+      ->delimiter(',');
   sift::cli::add_bench_output_options(cmd, a->out);
   cmd->callback([a, &g] { run(*a, g); });
 }
