@@ -674,8 +674,6 @@ bool residue_ends(const double* r, std::size_t n, const EmdOptions& opts, double
   return false;
 }
 
-namespace {
-
 // numpy's pairwise summation (DOUBLE_pairwise_sum) of a[0][i] .. a[m - 1][i]: what np.sum
 // gives along an axis of m elements.
 double numpy_pairwise(const double* const* a, std::size_t m, std::size_t i) noexcept {
@@ -699,6 +697,45 @@ double numpy_pairwise(const double* const* a, std::size_t m, std::size_t i) noex
   m2 -= m2 % 8;
   return numpy_pairwise(a, m2, i) + numpy_pairwise(a + m2, m - m2, i);
 }
+
+double numpy_sum(const double* x, std::size_t n, std::size_t stride) noexcept {
+  if (n < 8) {
+    double res = 0.0;
+    for (std::size_t j = 0; j < n; ++j) res += x[j * stride];
+    return res;
+  }
+  if (n <= 128) {
+    double r[8];
+    for (std::size_t j = 0; j < 8; ++j) r[j] = x[j * stride];
+    std::size_t j = 8;
+    for (; j < n - n % 8; j += 8) {
+      for (std::size_t q = 0; q < 8; ++q) r[q] += x[(j + q) * stride];
+    }
+    double res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
+    for (; j < n; ++j) res += x[j * stride];
+    return res;
+  }
+  std::size_t n2 = n / 2;
+  n2 -= n2 % 8;
+  return numpy_sum(x, n2, stride) + numpy_sum(x + n2 * stride, n - n2, stride);
+}
+
+double numpy_std(const double* x, std::size_t n) {
+  if (n == 0) return 0.0;
+  const double mean = numpy_sum(x, n, 1) / static_cast<double>(n);
+  std::vector<double> d(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = x[i] - mean;
+    d[i] = v * v;
+  }
+  return std::sqrt(numpy_sum(d.data(), n, 1) / static_cast<double>(n));
+}
+
+double numpy_row_sum(const double* const* cols, std::size_t k, std::size_t i) noexcept {
+  return k == 1 ? cols[0][i] : cols[0][i] + numpy_pairwise(cols + 1, k - 1, i);
+}
+
+namespace {
 
 // The residue after IMF number k (0-based), with its extrema found in the same pass (into pair
 // ws.cur):

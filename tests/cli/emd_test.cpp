@@ -95,6 +95,39 @@ TEST(SiftEmd, OptionsReachTheLibrary) {
   EXPECT_EQ(nlohmann::json::parse(js2)["imfs"][0]["stop"], "rilling");
 }
 
+TEST(SiftEmd, MasksAndDiagnostics) {
+  // Masks in Hz above each of the two tones (1000/16 and 1000/64 Hz) give one IMF per tone;
+  // the summary carries the leak, both orthogonality indices (named) and the non-IMF count.
+  TempDir dir;
+  const std::string in = write_input(dir, 1024);
+  const std::string sum = dir / "m.json";
+  const auto r = run_sift({"emd", in, "--fs", "1000", "--preset", "emd", "--mask", "100,25", "-o",
+                           dir / "m.csv", "--summary", sum, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv c = read_csv(dir / "m.csv");
+  ASSERT_EQ(c.header.size(), 4U);  // time, two IMFs, residue
+  double dot = 0.0, nn = 0.0, tt = 0.0;
+  for (std::size_t i = 100; i + 100 < c.rows.size(); ++i) {
+    const double fast = std::sin(2.0 * M_PI * static_cast<double>(i) / 16.0);
+    dot += c.rows[i][1] * fast;
+    nn += c.rows[i][1] * c.rows[i][1];
+    tt += fast * fast;
+  }
+  EXPECT_GT(dot / std::sqrt(nn * tt), 0.98);
+  std::ifstream js(sum);
+  const auto j = nlohmann::json::parse(js);
+  EXPECT_EQ(j["imf_count"], 2);
+  EXPECT_GT(j["energy_leak"].get<double>(), 0.0);
+  EXPECT_TRUE(j.contains("orthogonality_emdm"));
+  EXPECT_THAT(j["orthogonality_emdm_definition"].get<std::string>(), HasSubstr("emd.m"));
+  EXPECT_TRUE(j.contains("non_imfs"));
+  EXPECT_TRUE(j["imfs"][0].contains("is_imf"));
+  const auto e = run_sift(
+      {"emd", in, "--fs", "1000", "--method", "eemd", "--mask", "zc", "-o", dir / "e.npy"});
+  EXPECT_EQ(e.exit_code, 2);
+  EXPECT_THAT(e.err, HasSubstr("--mask"));
+}
+
 TEST(SiftEmd, BadOptionsExitWithTwo) {
   TempDir dir;
   const std::string in = write_input(dir, 256);
@@ -105,6 +138,9 @@ TEST(SiftEmd, BadOptionsExitWithTwo) {
            std::vector<std::string>{"--boundary", "wrap"},
            std::vector<std::string>{"--method", "vmd"},
            std::vector<std::string>{"--preset", "octave"},
+           std::vector<std::string>{"--mask", "600"},  // above Nyquist (500 Hz)
+           std::vector<std::string>{"--mask", "64,x"},
+           std::vector<std::string>{"--stop", "fixh:0"},
        }) {
     std::vector<std::string> args = {"emd", in, "--fs", "1000", "-o", dir / "o.csv"};
     args.insert(args.end(), bad.begin(), bad.end());

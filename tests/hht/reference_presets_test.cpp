@@ -88,3 +88,38 @@ TEST(ReferencePresetBits, LibeemdIsBitForBit) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ReferenceMaskSift, IsTheEmdPackagesMaskSift) {
+  // emd 0.4's mask_sift(x) with its defaults: the first mask from the unmasked first IMF's zero
+  // crossings, then halving, four phases, amplitudes from std(x) and the previous IMF's std.
+  for (const char* signal : {"noise_s1", "step_tone"}) {
+    const NpyArray x = data(std::string(signal) + ".signal.npy");
+    const NpyArray want = data(std::string(signal) + ".quinn_mask.npy");
+    const Decomposition d = sift::hht::mask_emd(x.data, sift::hht::preset("emd"));
+    ASSERT_EQ(d.size() + 1, want.cols) << signal;
+    double scale = 0.0, worst = 0.0;
+    for (double v : x.data) scale = std::max(scale, std::abs(v));
+    for (std::size_t i = 0; i < x.rows; ++i) {
+      for (std::size_t k = 0; k < d.size(); ++k) {
+        worst = std::max(
+            worst, std::abs(d.imfs(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) -
+                            want.at(i, k)));
+      }
+    }
+    EXPECT_LE(worst / scale, 1e-9) << signal;
+  }
+}
+
+TEST(ReferenceMaskSift, ValidatesItsOptions) {
+  const std::vector<double> x(100, 1.0);
+  sift::hht::MaskOptions m;
+  m.frequencies = {0.7};
+  EXPECT_THROW((void)sift::hht::mask_emd(x, {}, m), std::invalid_argument);
+  m.frequencies = {0.1};
+  m.phases = 0;
+  EXPECT_THROW((void)sift::hht::mask_emd(x, {}, m), std::invalid_argument);
+}
+
+}  // namespace

@@ -81,7 +81,7 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   const sift::cli::Channel ch = sift::cli::load_input(a.in);
   const std::size_t n = ch.samples.size();
   const auto t0 = std::chrono::steady_clock::now();
-  const hht::Decomposition d = sift::cli::decompose(ch.samples, a.emd, g);
+  const hht::Decomposition d = sift::cli::decompose(ch.samples, a.emd, g, ch.sample_rate);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

@@ -101,6 +101,14 @@ void add_emd_options(CLI::App* cmd, EmdArgs& a, const std::string& method_flag) 
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--spline", a.spline, "Envelope spline: not-a-knot | natural | pchip | akima");
   cmd->add_option("--boundary", a.boundary, "mirror | linear | none | antisymmetric");
+  cmd->add_option("--mask", a.mask,
+                  "Masking signals, one per IMF: 'zc' (automatic, the emd package's mask_sift) or "
+                  "frequencies in Hz, e.g. 64,32 (method emd)");
+  cmd->add_option("--mask-phases", a.mask_phases, "Phases of each mask, averaged")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--mask-amplitude", a.mask_amplitude,
+                  "Mask amplitude over std(x) for IMF 1, over std(IMF k-1) after it")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--ensemble", a.ensemble, "Ensemble size (eemd/ceemdan/iceemdan)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--noise", a.noise, "Noise std relative to std(x)")
@@ -154,7 +162,38 @@ void warn_if_suspect(const hht::Decomposition& d, const Globals& g) {
   }
 }
 
-hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const Globals& g) {
+namespace {
+
+hht::MaskOptions mask_options(const EmdArgs& a, double fs) {
+  hht::MaskOptions m;
+  m.amplitude = a.mask_amplitude;
+  m.phases = a.mask_phases;
+  if (a.mask == "zc") return m;
+  std::string_view rest(a.mask);
+  while (true) {
+    const auto comma = rest.find(',');
+    const std::string_view item = rest.substr(0, comma);
+    double hz = 0.0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), hz);
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !(hz > 0.0) ||
+        !(hz < fs / 2.0)) {
+      throw InputError(fmt::format(
+          "--mask '{}': '{}' is not a frequency in (0, {}) Hz (below Nyquist); write zc or "
+          "F1,F2,... in Hz",
+          a.mask, item, fs / 2.0));
+    }
+    m.frequencies.push_back(hz / fs);
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  m.max_imfs = m.frequencies.size();
+  return m;
+}
+
+}  // namespace
+
+hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const Globals& g,
+                             double fs) {
   enum class Kind { emd, eemd, ceemdan, iceemdan };
   const Kind kind = pick<Kind>("--method", a.method,
                                {{"emd", Kind::emd},
@@ -162,8 +201,13 @@ hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const 
                                 {"ceemdan", Kind::ceemdan},
                                 {"iceemdan", Kind::iceemdan}});
   const hht::EmdOptions eo = emd_options(a);
+  if (!a.mask.empty() && kind != Kind::emd) {
+    throw InputError(
+        fmt::format("--mask works with --method emd (not {}) in this version", a.method));
+  }
   if (kind == Kind::emd) {
-    hht::Decomposition d = hht::emd(x, eo);
+    hht::Decomposition d =
+        a.mask.empty() ? hht::emd(x, eo) : hht::mask_emd(x, eo, mask_options(a, fs));
     warn_if_suspect(d, g);
     return d;
   }
@@ -234,7 +278,7 @@ HhtRun run_hht(const Channel& ch, const EmdArgs& e, const SpectrumArgs& s, const
     throw InputError(fmt::format("--fmax {} must be above --fmin {}", so.grid.fmax, so.grid.fmin));
   }
   HhtRun r;
-  r.decomposition = decompose(ch.samples, e, g);
+  r.decomposition = decompose(ch.samples, e, g, ch.sample_rate);
   r.instantaneous = hht::instantaneous(r.decomposition, io);
   r.spectrum = hht::hilbert_spectrum(r.instantaneous, so);
   return r;

@@ -31,6 +31,9 @@ struct EmdArgs {
                        ///< the preset's
   std::string spline;  ///< not-a-knot | natural | pchip | akima; empty = the preset's
   std::string boundary;  ///< mirror | linear | none | antisymmetric; empty = the preset's
+  std::string mask;      ///< empty: no masks; "zc": automatic (emd 0.4); "F1,F2,...": Hz per IMF
+  std::size_t mask_phases = 4;
+  double mask_amplitude = 1.0;
   std::size_t ensemble = 100;
   double noise = 0.2;
   std::uint64_t seed = 0;
@@ -49,7 +52,7 @@ void warn_if_suspect(const hht::Decomposition& d, const Globals& g);
 /// Decomposes x with the chosen method (warn_if_suspect on the result); ensembles draw a
 /// progress bar unless quiet.
 [[nodiscard]] hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a,
-                                           const Globals& g);
+                                           const Globals& g, double fs = 1.0);
 
 /// --if, --bins, --fmin, --fmax, --log, --value, --decimate, --keep-unreliable.
 struct SpectrumArgs {

@@ -7,7 +7,9 @@
 // Ensemble results are bitwise identical for any EnsembleOptions::threads.
 #pragma once
 
+#include <cstddef>
 #include <span>
+#include <vector>
 
 #include "sift/hht/decomposition.hpp"
 #include "sift/hht/options.hpp"
@@ -16,6 +18,35 @@ namespace sift::hht {
 
 /// EMD of x. n <= 3 gives 0 IMFs and residual == x.
 [[nodiscard]] Decomposition emd(std::span<const double> x, const EmdOptions& opts = {});
+
+/// Masking signals (Deering & Kaiser 2005), several phases of each (the emd package's
+/// mask_sift): IMF k is the mean over the phases p of S(r + m_p) - m_p, with S the sifting of
+/// one IMF and m_p = a_k cos(2 pi f_k i + 2 pi p / phases).
+struct MaskOptions {
+  /// Mask frequencies in cycles per sample, one per IMF, each in (0, 0.5). Empty: automatic,
+  /// f_0 = (zero crossings of the unmasked first IMF) / n / 4 and f_k = f_0 / step^k (the emd
+  /// package's mask_freqs='zc').
+  std::vector<double> frequencies;
+  /// (0, inf): a_k = amplitude * std(x) for IMF 1, amplitude * std(IMF k - 1) after it (the
+  /// emd package's mask_amp_mode 'ratio_imf').
+  double amplitude = 1.0;
+  std::size_t phases = 4;    ///< [1, 64]
+  double step = 2.0;         ///< (1, inf): ratio of successive automatic mask frequencies
+  std::size_t max_imfs = 9;  ///< [1, inf); at most frequencies.size() when they are given
+  /// [0, inf): the decomposition also stops after an IMF with sum |imf| below it (emd 0.4's
+  /// sift_thresh, 1e-8).
+  double sift_threshold = 1e-8;
+  /// Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+/// Masked EMD of x: the IMFs as MaskOptions says, each sifted under opts (its stop rule,
+/// envelopes and conventions); the residue is x - sum of the IMFs. With preset("emd") and
+/// MaskOptions{} this is the emd package 0.4's emd.sift.mask_sift(x) with its defaults.
+/// Ends after max_imfs IMFs, an IMF below sift_threshold, or when every phase's sifting ran out
+/// of envelopes.
+[[nodiscard]] Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts,
+                                     const MaskOptions& mask = {});
 
 /// EEMD: the average over members i of EMD(x + beta w_i), beta = noise_strength * std(x).
 /// Every member is decomposed into the same K IMFs (K = max_imfs, or floor(log2 n) - 1 when

@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Masked sifting (Deering & Kaiser 2005) with several mask phases, as the emd package 0.4's
+// mask_sift does it: for IMF k a mask m_p = a_k cos(2 pi f_k i + phi_p) is added at phases
+// phi_p = 2 pi p / P, the sum is sifted into one IMF, the mask taken off again, and the IMF is
+// the mean over the phases. The arithmetic follows numpy where the package uses it (np.std,
+// np.mean and np.sum along rows, np.linspace for the phases), so that with preset("emd") the
+// result is the package's.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "common.hpp"
+#include "sift.hpp"
+#include "sift/hht/emd.hpp"
+
+namespace sift::hht {
+namespace {
+
+[[noreturn]] void fail(const char* field, double value, const char* range) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "hht::MaskOptions: " << field << " = " << value << " not in " << range;
+  throw std::invalid_argument(os.str());
+}
+
+// One IMF of `in` as the emd package's get_next_imf gives it: sifted under opts, or `in`
+// itself when it has no envelopes. Returns whether the sift may go on (continue_flag).
+bool next_imf(const double* in, double* out, detail::Workspace& ws, const EmdOptions& opts) {
+  const detail::SiftResult s = detail::sift_imf(in, out, ws, opts);
+  if (!s.extracted) {
+    std::copy(in, in + ws.n, out);
+    return false;
+  }
+  return s.stats.stop != SiftStop::few_extrema;
+}
+
+// np.diff(np.sign(x)) != 0, counted: every change of sign, zeros included as a sign of their own.
+std::size_t sign_changes(const double* x, std::size_t n) noexcept {
+  const auto sign = [](double v) { return (v > 0.0) - (v < 0.0); };
+  std::size_t c = 0;
+  for (std::size_t i = 1; i < n; ++i) c += static_cast<std::size_t>(sign(x[i]) != sign(x[i - 1]));
+  return c;
+}
+
+}  // namespace
+
+void MaskOptions::validate() const {
+  for (double f : frequencies) {
+    if (!(f > 0.0 && f < 0.5)) fail("frequencies[i]", f, "(0, 0.5) cycles per sample");
+  }
+  if (!(amplitude > 0.0) || !std::isfinite(amplitude)) fail("amplitude", amplitude, "(0, inf)");
+  if (phases < 1 || phases > 64) fail("phases", static_cast<double>(phases), "[1, 64]");
+  if (!(step > 1.0) || !std::isfinite(step)) fail("step", step, "(1, inf)");
+  if (max_imfs < 1) fail("max_imfs", 0.0, "[1, inf)");
+  if (!(sift_threshold >= 0.0) || !std::isfinite(sift_threshold)) {
+    fail("sift_threshold", sift_threshold, "[0, inf)");
+  }
+}
+
+Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts, const MaskOptions& mask) {
+  opts.validate();
+  mask.validate();
+  detail::check_finite(x, "hht::mask_emd");
+  const std::size_t n = x.size();
+  std::vector<double> imfs, residual(x.begin(), x.end());
+  std::vector<ImfStats> stats;
+  if (n <= 3) return detail::assemble(x, imfs, 0, residual, {}, DecompositionStop::too_few_samples);
+  detail::Workspace ws(n, opts);
+  std::vector<double> work(n), sifted(n), acc(n);
+  // The mask frequencies.
+  std::vector<double> freqs = mask.frequencies;
+  std::size_t kmax = mask.max_imfs;
+  if (freqs.empty()) {
+    (void)next_imf(x.data(), work.data(), ws, opts);
+    const double z = static_cast<double>(sign_changes(work.data(), n)) / static_cast<double>(n) / 4.0;
+    for (std::size_t k = 0; k < kmax; ++k) freqs.push_back(z / std::pow(mask.step, static_cast<double>(k)));
+  } else {
+    kmax = std::min(kmax, freqs.size());
+  }
+  // np.linspace(0, 2 pi, P + 1)[:P]: i * step + 0.
+  const double two_pi = 2.0 * std::numbers::pi;
+  const double phase_step = two_pi / static_cast<double>(mask.phases);
+  double sd = detail::numpy_std(x.data(), n);
+  DecompositionStop stop = DecompositionStop::max_imfs;
+  std::vector<const double*> phase_cols(mask.phases);
+  std::vector<double> phase_imfs(n * mask.phases);
+  for (std::size_t k = 0; k < kmax; ++k) {
+    if (k > 0) sd = detail::numpy_std(imfs.data() + (k - 1) * n, n);
+    const double amp = mask.amplitude * sd;
+    const double zf = freqs[k] * 2.0 * std::numbers::pi;
+    bool go_on = false;
+    ImfStats st;
+    st.converged = true;
+    for (std::size_t p = 0; p < mask.phases; ++p) {
+      const double phi = static_cast<double>(p) * phase_step;
+      double* m = work.data();
+      for (std::size_t i = 0; i < n; ++i) m[i] = amp * std::cos(zf * static_cast<double>(i) + phi);
+      for (std::size_t i = 0; i < n; ++i) acc[i] = residual[i] + m[i];
+      const detail::SiftResult s = detail::sift_imf(acc.data(), sifted.data(), ws, opts);
+      if (!s.extracted) std::copy(acc.begin(), acc.end(), sifted.begin());
+      go_on |= s.extracted && s.stats.stop != SiftStop::few_extrema;
+      double* col = phase_imfs.data() + p * n;
+      for (std::size_t i = 0; i < n; ++i) col[i] = sifted[i] - m[i];
+      phase_cols[p] = col;
+      st.siftings = std::max(st.siftings, s.stats.siftings);
+      st.converged = st.converged && (!s.extracted || s.stats.stop != SiftStop::max_siftings);
+      st.stop = s.stats.stop;
+    }
+    // np.mean(axis=1): the row sums, numpy's order, over P.
+    imfs.resize((k + 1) * n);
+    double* imf = imfs.data() + k * n;
+    for (std::size_t i = 0; i < n; ++i) {
+      imf[i] = detail::numpy_row_sum(phase_cols.data(), mask.phases, i) /
+               static_cast<double>(mask.phases);
+    }
+    const detail::ExtremaCounts c = detail::count_extrema(imf, n, ws.rule);
+    st.maxima = c.maxima;
+    st.minima = c.minima;
+    st.zero_crossings = c.zero_crossings;
+    stats.push_back(st);
+    // The residue: x - imf.sum(axis=1), in numpy's order.
+    std::vector<const double*> cols(k + 1);
+    for (std::size_t j = 0; j <= k; ++j) cols[j] = imfs.data() + j * n;
+    for (std::size_t i = 0; i < n; ++i) residual[i] = x[i] - detail::numpy_row_sum(cols.data(), k + 1, i);
+    if (k + 1 == kmax) break;
+    double l1 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) l1 += std::abs(imf[i]);
+    if (l1 < mask.sift_threshold) {
+      stop = DecompositionStop::small_residue;
+      break;
+    }
+    if (!go_on) {
+      stop = DecompositionStop::few_extrema;
+      break;
+    }
+  }
+  const std::size_t k = stats.size();  // before stats is moved from
+  return detail::assemble(x, imfs, k, residual, std::move(stats), stop);
+}
+
+}  // namespace sift::hht
