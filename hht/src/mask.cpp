@@ -75,8 +75,10 @@ Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts, const 
   std::size_t kmax = mask.max_imfs;
   if (freqs.empty()) {
     (void)next_imf(x.data(), work.data(), ws, opts);
-    const double z = static_cast<double>(sign_changes(work.data(), n)) / static_cast<double>(n) / 4.0;
-    for (std::size_t k = 0; k < kmax; ++k) freqs.push_back(z / std::pow(mask.step, static_cast<double>(k)));
+    const double z =
+        static_cast<double>(sign_changes(work.data(), n)) / static_cast<double>(n) / 4.0;
+    for (std::size_t k = 0; k < kmax; ++k)
+      freqs.push_back(z / std::pow(mask.step, static_cast<double>(k)));
   } else {
     kmax = std::min(kmax, freqs.size());
   }
@@ -124,7 +126,8 @@ Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts, const 
     // The residue: x - imf.sum(axis=1), in numpy's order.
     std::vector<const double*> cols(k + 1);
     for (std::size_t j = 0; j <= k; ++j) cols[j] = imfs.data() + j * n;
-    for (std::size_t i = 0; i < n; ++i) residual[i] = x[i] - detail::numpy_row_sum(cols.data(), k + 1, i);
+    for (std::size_t i = 0; i < n; ++i)
+      residual[i] = x[i] - detail::numpy_row_sum(cols.data(), k + 1, i);
     if (k + 1 == kmax) break;
     double l1 = 0.0;
     for (std::size_t i = 0; i < n; ++i) l1 += std::abs(imf[i]);
