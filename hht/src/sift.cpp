@@ -315,6 +315,53 @@ __attribute__((target("avx2"))) void combine_plain_avx2(const double* u, const d
 }
 #endif
 
+// Rilling's pass over one block: out = h - (u + l) / 2 and the counts of |mean| / amplitude
+// above theta1 and theta2. Every element's operations are IEEE and the same on each path, and
+// only counts accumulate, so the vector versions give the scalar version's results exactly.
+struct RillingCounts {
+  std::size_t over1 = 0, over2 = 0;
+};
+void rilling_block_base(const double* u, const double* l, const double* h, double* out,
+                        std::size_t len, double theta1, double theta2, RillingCounts& c) noexcept {
+  for (std::size_t r = 0; r < len; ++r) {
+    const double mean = 0.5 * (u[r] + l[r]);
+    out[r] = h[r] - mean;
+    const double sx = std::abs(mean) / (0.5 * std::abs(u[r] - l[r]));
+    c.over1 += static_cast<std::size_t>(sx > theta1);
+    c.over2 += static_cast<std::size_t>(sx > theta2);
+  }
+}
+
+#if SIFT_HHT_X86_DISPATCH
+__attribute__((target("avx2"))) void rilling_block_avx2(const double* u, const double* l,
+                                                        const double* h, double* out,
+                                                        std::size_t len, double theta1,
+                                                        double theta2, RillingCounts& c) noexcept {
+  const __m256d half = _mm256_set1_pd(0.5);
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d t1 = _mm256_set1_pd(theta1), t2 = _mm256_set1_pd(theta2);
+  std::size_t r = 0;
+  std::size_t n1 = 0, n2 = 0;
+  for (; r + 4 <= len; r += 4) {
+    const __m256d uu = _mm256_loadu_pd(u + r), ll = _mm256_loadu_pd(l + r);
+    const __m256d mean = _mm256_mul_pd(half, _mm256_add_pd(uu, ll));
+    _mm256_storeu_pd(out + r, _mm256_sub_pd(_mm256_loadu_pd(h + r), mean));
+    const __m256d amp = _mm256_mul_pd(half, _mm256_andnot_pd(sign, _mm256_sub_pd(uu, ll)));
+    const __m256d sx = _mm256_div_pd(_mm256_andnot_pd(sign, mean), amp);
+    n1 += static_cast<std::size_t>(__builtin_popcount(
+        static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(sx, t1, _CMP_GT_OQ)))));
+    n2 += static_cast<std::size_t>(__builtin_popcount(
+        static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(sx, t2, _CMP_GT_OQ)))));
+  }
+  c.over1 += n1;
+  c.over2 += n2;
+  rilling_block_base(u + r, l + r, h + r, out + r, len - r, theta1, theta2, c);
+}
+#endif
+
+using RillingFn = void (*)(const double*, const double*, const double*, double*, std::size_t,
+                           double, double, RillingCounts&) noexcept;
+
 using EvalBlockFn = void (*)(const PiecewiseCubic&, std::size_t&, std::ptrdiff_t, std::ptrdiff_t,
                              double*, const double*, const double*) noexcept;
 using CombineFn = void (*)(const double*, const double*, const double*, double*,
@@ -324,14 +371,19 @@ struct Kernels {
   EvalBlockFn eval = &eval_block_base<false>;
   EvalBlockFn eval_mean = &eval_block_base<true>;
   CombineFn combine = &combine_plain_base;
+  RillingFn rilling = &rilling_block_base;
 };
 
 Kernels kernels() noexcept {
 #if SIFT_HHT_X86_DISPATCH
   if (avx512_enabled()) {
-    return {&eval_block_avx512<false>, &eval_block_avx512<true>, &combine_plain_avx2};
+    return {&eval_block_avx512<false>, &eval_block_avx512<true>, &combine_plain_avx2,
+            &rilling_block_avx2};
   }
-  if (avx2_enabled()) return {&eval_block_avx2<false>, &eval_block_avx2<true>, &combine_plain_avx2};
+  if (avx2_enabled()) {
+    return {&eval_block_avx2<false>, &eval_block_avx2<true>, &combine_plain_avx2,
+            &rilling_block_avx2};
+  }
 #endif
   return {};
 }
@@ -384,6 +436,11 @@ PassOut fused_pass(const double* h, double* out, Workspace& ws, double theta1, d
     kern.eval(ws.lower_env, jl, i0, i1, lb, nullptr, nullptr);
     if constexpr (kKind == PassKind::plain) {
       kern.combine(ub, lb, h + b0, out + b0, len);
+    } else if constexpr (kKind == PassKind::rilling) {
+      RillingCounts rc;
+      kern.rilling(ub, lb, h + b0, out + b0, len, theta1, theta2, rc);
+      o.over1 += rc.over1;
+      o.over2 += rc.over2;
     } else {
       for (std::size_t r = 0; r < len; ++r) {
         pass_sample<kKind>(o, ub[r], lb[r], h[b0 + r], out + b0 + r, theta1, theta2);

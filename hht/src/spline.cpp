@@ -57,7 +57,6 @@ void PiecewiseCubic::build(Spline kind, const double* t, const double* v, std::s
       return;
     case Spline::pchip:
       pchip_slopes();
-      build_hermite_from_slopes();
       return;
     case Spline::akima:
       akima_slopes();
@@ -105,6 +104,44 @@ namespace {
   }
 }
 
+// PCHIP's interior slopes from the secants (Fritsch & Carlson with Moler's weighted harmonic
+// mean), elementwise: s_j = 0 where the secants change sign, else
+// (w1 + w2) / (w1 / delta_{j-1} + w2 / delta_j). The division is computed for every j and
+// selected, so the loop vectorises; the selected values are those of the branch.
+[[gnu::always_inline]] inline void pchip_interior_body(const double* __restrict t,
+                                                       const double* __restrict delta,
+                                                       std::size_t m,
+                                                       double* __restrict s) noexcept {
+  for (std::size_t j = 1; j + 1 < m; ++j) {
+    const double hp = t[j] - t[j - 1], h = t[j + 1] - t[j];
+    const double dp = delta[j - 1], d = delta[j];
+    const double w1 = 2.0 * h + hp, w2 = h + 2.0 * hp;
+    const double hm = (w1 + w2) / (w1 / dp + w2 / d);
+    s[j] = dp * d <= 0.0 ? 0.0 : hm;
+  }
+}
+
+// Hermite coefficients from the slopes (b) and the secants (in d, overwritten):
+// c = (3 delta - 2 s_j - s_{j+1}) / h, d = (s_j + s_{j+1} - 2 delta) / h^2.
+[[gnu::always_inline]] inline void hermite_body(const double* __restrict t, std::size_t m,
+                                                const double* __restrict b, double* __restrict c,
+                                                double* __restrict d) noexcept {
+  for (std::size_t j = 0; j + 1 < m; ++j) {
+    const double h = t[j + 1] - t[j];
+    const double delta = d[j];
+    const double s0 = b[j], s1 = b[j + 1];
+    c[j] = (3.0 * delta - 2.0 * s0 - s1) / h;
+    d[j] = (s0 + s1 - 2.0 * delta) / (h * h);
+  }
+}
+
+void pchip_interior_base(const double* t, const double* delta, std::size_t m, double* s) noexcept {
+  pchip_interior_body(t, delta, m, s);
+}
+void hermite_base(const double* t, std::size_t m, const double* b, double* c, double* d) noexcept {
+  hermite_body(t, m, b, c, d);
+}
+
 void secants_base(const double* t, const double* v, std::size_t m, double* delta) noexcept {
   secants_body(t, v, m, delta);
 }
@@ -113,6 +150,14 @@ void coefficients_base(const double* t, std::size_t m, double* b, double* c, dou
 }
 
 #if SIFT_HHT_X86_DISPATCH
+__attribute__((target("avx2"))) void pchip_interior_avx2(const double* t, const double* delta,
+                                                         std::size_t m, double* s) noexcept {
+  pchip_interior_body(t, delta, m, s);
+}
+__attribute__((target("avx2"))) void hermite_avx2(const double* t, std::size_t m, const double* b,
+                                                  double* c, double* d) noexcept {
+  hermite_body(t, m, b, c, d);
+}
 __attribute__((target("avx2"))) void secants_avx2(const double* t, const double* v, std::size_t m,
                                                   double* delta) noexcept {
   secants_body(t, v, m, delta);
@@ -126,14 +171,21 @@ __attribute__((target("avx2"))) void coefficients_avx2(const double* t, std::siz
 using SecantsFn = void (*)(const double*, const double*, std::size_t, double*) noexcept;
 using CoefficientsFn = void (*)(const double*, std::size_t, double*, double*, double*) noexcept;
 
+using PchipInteriorFn = void (*)(const double*, const double*, std::size_t, double*) noexcept;
+using HermiteFn = void (*)(const double*, std::size_t, const double*, double*, double*) noexcept;
+
 struct Passes {
   SecantsFn secants = &secants_base;
   CoefficientsFn coefficients = &coefficients_base;
+  PchipInteriorFn pchip_interior = &pchip_interior_base;
+  HermiteFn hermite = &hermite_base;
 };
 
 Passes passes() noexcept {
 #if SIFT_HHT_X86_DISPATCH
-  if (avx2_enabled()) return {&secants_avx2, &coefficients_avx2};
+  if (avx2_enabled()) {
+    return {&secants_avx2, &coefficients_avx2, &pchip_interior_avx2, &hermite_avx2};
+  }
 #endif
   return {};
 }
@@ -421,27 +473,17 @@ inline double pchip_end_slope(double h0, double h1, double d0, double d1) {
 }  // namespace
 
 void PiecewiseCubic::pchip_slopes() {
+  // Secants into d_, slopes into b_, then the Hermite coefficients (d_ overwritten): three
+  // elementwise passes (m >= 3).
   const std::size_t m = m_;
+  const Passes ps = passes();
+  ps.secants(t_, v_, m, d_.data());
+  ps.pchip_interior(t_, d_.data(), m, b_.data());
   const double* t = t_;
-  const double* v = v_;
-  double h_prev = t[1] - t[0];
-  double d_prev = (v[1] - v[0]) / h_prev;
-  for (std::size_t j = 1; j + 1 < m; ++j) {
-    const double h = t[j + 1] - t[j];
-    const double d = (v[j + 1] - v[j]) / h;
-    if (d_prev * d <= 0.0) {
-      b_[j] = 0.0;
-    } else {
-      const double w1 = 2.0 * h + h_prev, w2 = h + 2.0 * h_prev;
-      b_[j] = (w1 + w2) / (w1 / d_prev + w2 / d);
-    }
-    h_prev = h;
-    d_prev = d;
-  }
-  const double h0 = t[1] - t[0], h1 = t[2] - t[1];
-  b_[0] = pchip_end_slope(h0, h1, (v[1] - v[0]) / h0, (v[2] - v[1]) / h1);
-  const double hl = t[m - 1] - t[m - 2], hp = t[m - 2] - t[m - 3];
-  b_[m - 1] = pchip_end_slope(hl, hp, (v[m - 1] - v[m - 2]) / hl, (v[m - 2] - v[m - 3]) / hp);
+  const double* q = d_.data();
+  b_[0] = pchip_end_slope(t[1] - t[0], t[2] - t[1], q[0], q[1]);
+  b_[m - 1] = pchip_end_slope(t[m - 1] - t[m - 2], t[m - 2] - t[m - 3], q[m - 2], q[m - 3]);
+  ps.hermite(t_, m, b_.data(), c_.data(), d_.data());
 }
 
 void PiecewiseCubic::akima_slopes() {
