@@ -13,6 +13,7 @@
 #include <string>
 
 #include "common.hpp"
+#include "numpy_sum.hpp"
 #include "sift.hpp"
 #include "sift/hht/emd.hpp"
 

@@ -23,6 +23,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "numpy_sum.hpp"
 #include "simd.hpp"
 
 namespace sift::hht::detail {
@@ -39,6 +40,9 @@ Workspace::Workspace(std::size_t len, const EmdOptions& opts)
   lower_env.reserve(knots);
   upper_block.resize(kBlock + 8);
   lower_block.resize(kBlock + 8);
+  terms.resize(4 * kBlock);
+  sums.reserve(4);
+  for (int k = 0; k < 4; ++k) sums.emplace_back(n);
 }
 
 namespace {
@@ -56,36 +60,108 @@ struct PassOut {
   std::size_t over2 = 0;
 };
 
-// Per-sample work of the pass for the rules that accumulate (kept scalar and in sample order,
-// so that the sums are those of a plain loop). Each rule's quantities are computed as its tool
-// writes them: emd.m's |mean| / amplitude, PyEMD's imf_new - imf_old, emd 0.4's
-// proto - (proto - mean).
-template <PassKind kKind>
-inline void pass_sample(PassOut& o, double u, double l, double hv, double* out_i, double theta1,
-                        double theta2) noexcept {
-  const double mean = 0.5 * (u + l);
-  const double nv = hv - mean;
-  *out_i = nv;
-  if constexpr (kKind == PassKind::sd) {
-    const double d = hv - nv;
-    o.d2 += d * d;
-    o.h2 += hv * hv;
-  } else if constexpr (kKind == PassKind::rilling) {
-    const double amp = 0.5 * std::abs(u - l);
-    const double sx = std::abs(mean) / amp;
-    o.over1 += static_cast<std::size_t>(sx > theta1);
-    o.over2 += static_cast<std::size_t>(sx > theta2);
-  } else if constexpr (kKind == PassKind::pyemd) {
-    const double d = nv - hv;
-    const double q = d / nv;
-    o.new2 += nv * nv;
-    o.d2 += d * d;
-    o.q2 += q * q;
-    o.h2 += hv * hv;
-    o.hmax = std::max(o.hmax, hv);
-    o.hmin = std::min(o.hmin, hv);
+// The rules that accumulate sums (the Cauchy SD of emd 0.4 and MATLAB, PyEMD's check_imf):
+// each block's sifted samples and the terms of its sums, elementwise (so the loops vectorise
+// and every path gives the same bits), each quantity as its tool writes it: emd 0.4's
+// proto - (proto - mean), PyEMD's imf_new - imf_old. The terms are then summed in numpy's
+// order (NumpySumStream), as np.sum adds them.
+[[gnu::always_inline]] inline void sd_terms_body(const double* __restrict u,
+                                                 const double* __restrict l,
+                                                 const double* __restrict h, double* __restrict out,
+                                                 double* __restrict d2, double* __restrict h2,
+                                                 std::size_t len) noexcept {
+  for (std::size_t r = 0; r < len; ++r) {
+    const double nv = h[r] - 0.5 * (u[r] + l[r]);
+    out[r] = nv;
+    const double d = h[r] - nv;
+    d2[r] = d * d;
+    h2[r] = h[r] * h[r];
   }
 }
+
+[[gnu::always_inline]] inline void pyemd_terms_body(const double* __restrict u,
+                                                    const double* __restrict l,
+                                                    const double* __restrict h,
+                                                    double* __restrict out, double* __restrict t,
+                                                    std::size_t len) noexcept {
+  double* __restrict new2 = t;
+  double* __restrict d2 = t + Workspace::kBlock;
+  double* __restrict q2 = t + 2 * Workspace::kBlock;
+  double* __restrict h2 = t + 3 * Workspace::kBlock;
+  for (std::size_t r = 0; r < len; ++r) {
+    const double nv = h[r] - 0.5 * (u[r] + l[r]);
+    out[r] = nv;
+    const double d = nv - h[r];
+    const double q = d / nv;
+    new2[r] = nv * nv;
+    d2[r] = d * d;
+    q2[r] = q * q;
+    h2[r] = h[r] * h[r];
+  }
+}
+
+// The largest and smallest of h[0..len) into hi and lo (max and min are exact in any order;
+// MAXPD's x > y ? x : y is the scalar rule's).
+void range_base(const double* h, std::size_t len, double& hi, double& lo) noexcept {
+  std::size_t r = 0;
+#if defined(__SSE2__)
+  __m128d mx = _mm_set1_pd(hi), mn = _mm_set1_pd(lo);
+  for (; r + 2 <= len; r += 2) {
+    const __m128d v = _mm_loadu_pd(h + r);
+    mx = _mm_max_pd(v, mx);
+    mn = _mm_min_pd(v, mn);
+  }
+  double m2[2], n2[2];
+  _mm_storeu_pd(m2, mx);
+  _mm_storeu_pd(n2, mn);
+  hi = std::max(m2[0], m2[1]);
+  lo = std::min(n2[0], n2[1]);
+#endif
+  for (; r < len; ++r) {
+    hi = h[r] > hi ? h[r] : hi;
+    lo = h[r] < lo ? h[r] : lo;
+  }
+}
+
+void sd_terms_base(const double* u, const double* l, const double* h, double* out, double* t,
+                   std::size_t len) noexcept {
+  sd_terms_body(u, l, h, out, t, t + Workspace::kBlock, len);
+}
+void pyemd_terms_base(const double* u, const double* l, const double* h, double* out, double* t,
+                      std::size_t len) noexcept {
+  pyemd_terms_body(u, l, h, out, t, len);
+}
+
+#if SIFT_HHT_X86_DISPATCH
+__attribute__((target("avx2"))) void sd_terms_avx2(const double* u, const double* l,
+                                                   const double* h, double* out, double* t,
+                                                   std::size_t len) noexcept {
+  sd_terms_body(u, l, h, out, t, t + Workspace::kBlock, len);
+}
+__attribute__((target("avx2"))) void pyemd_terms_avx2(const double* u, const double* l,
+                                                      const double* h, double* out, double* t,
+                                                      std::size_t len) noexcept {
+  pyemd_terms_body(u, l, h, out, t, len);
+}
+__attribute__((target("avx2"))) void range_avx2(const double* h, std::size_t len, double& hi,
+                                                double& lo) noexcept {
+  __m256d mx = _mm256_set1_pd(hi), mn = _mm256_set1_pd(lo);
+  std::size_t r = 0;
+  for (; r + 4 <= len; r += 4) {
+    const __m256d v = _mm256_loadu_pd(h + r);
+    mx = _mm256_max_pd(v, mx);
+    mn = _mm256_min_pd(v, mn);
+  }
+  double m4[4], n4[4];
+  _mm256_storeu_pd(m4, mx);
+  _mm256_storeu_pd(n4, mn);
+  for (int q = 0; q < 4; ++q) {
+    hi = std::max(hi, m4[q]);
+    lo = std::min(lo, n4[q]);
+  }
+  range_base(h + r, len - r, hi, lo);
+}
+#endif
 
 // The first sample of segment `next` (that is, the end of segment next - 1): ceil(t_next) for
 // 1 <= next < segs, so that sample i is in the segment j with start(j) <= i < start(j + 1),
@@ -361,6 +437,9 @@ __attribute__((target("avx2"))) void rilling_block_avx2(const double* u, const d
 
 using RillingFn = void (*)(const double*, const double*, const double*, double*, std::size_t,
                            double, double, RillingCounts&) noexcept;
+using TermsFn = void (*)(const double*, const double*, const double*, double*, double*,
+                         std::size_t) noexcept;
+using RangeFn = void (*)(const double*, std::size_t, double&, double&) noexcept;
 
 using EvalBlockFn = void (*)(const PiecewiseCubic&, std::size_t&, std::ptrdiff_t, std::ptrdiff_t,
                              double*, const double*, const double*) noexcept;
@@ -372,17 +451,26 @@ struct Kernels {
   EvalBlockFn eval_mean = &eval_block_base<true>;
   CombineFn combine = &combine_plain_base;
   RillingFn rilling = &rilling_block_base;
+  TermsFn sd_terms = &sd_terms_base;
+  TermsFn pyemd_terms = &pyemd_terms_base;
+  RangeFn range = &range_base;
 };
 
 Kernels kernels() noexcept {
 #if SIFT_HHT_X86_DISPATCH
   if (avx512_enabled()) {
-    return {&eval_block_avx512<false>, &eval_block_avx512<true>, &combine_plain_avx2,
-            &rilling_block_avx2};
+    return {&eval_block_avx512<false>,
+            &eval_block_avx512<true>,
+            &combine_plain_avx2,
+            &rilling_block_avx2,
+            &sd_terms_avx2,
+            &pyemd_terms_avx2,
+            &range_avx2};
   }
   if (avx2_enabled()) {
-    return {&eval_block_avx2<false>, &eval_block_avx2<true>, &combine_plain_avx2,
-            &rilling_block_avx2};
+    return {
+        &eval_block_avx2<false>, &eval_block_avx2<true>, &combine_plain_avx2, &rilling_block_avx2,
+        &sd_terms_avx2,          &pyemd_terms_avx2,      &range_avx2};
   }
 #endif
   return {};
@@ -399,41 +487,36 @@ PassOut fused_pass(const double* h, double* out, Workspace& ws, double theta1, d
   const ExtremaOut eo{nu.interior_t(), nu.interior_v(), nl.interior_t(), nl.interior_v()};
   ExtremaScanner scanner(n, &eo, ws.rule);
   const Kernels kern = kernels();
-  std::size_t ju = first_segment(ws.upper_env);
-  std::size_t jl = first_segment(ws.lower_env);
+  // A few-knot polynomial envelope (libeemd) is evaluated sample by sample (a few knots each).
+  const bool newton = ws.upper_env.newton() || ws.lower_env.newton();
+  std::size_t ju = newton ? 0 : first_segment(ws.upper_env);
+  std::size_t jl = newton ? 0 : first_segment(ws.lower_env);
   double* ub = ws.upper_block.data();
   double* lb = ws.lower_block.data();
+  double* terms = ws.terms.data();
+  constexpr std::size_t kSums = kKind == PassKind::sd ? 2 : kKind == PassKind::pyemd ? 4 : 0;
+  for (std::size_t k = 0; k < kSums; ++k) ws.sums[k].reset();
   PassOut o;
-  if (ws.upper_env.newton() || ws.lower_env.newton()) {
-    // A few-knot polynomial envelope (libeemd): sample by sample (at most a few knots each).
-    for (std::size_t b0 = 0; b0 < n; b0 += Workspace::kBlock) {
-      const std::size_t b1 = std::min(n, b0 + Workspace::kBlock);
-      for (std::size_t i = b0; i < b1; ++i) {
-        const auto at = static_cast<double>(i);
-        const double u = ws.upper_env(at), l = ws.lower_env(at);
-        if constexpr (kKind == PassKind::plain) {
-          out[i] = h[i] - 0.5 * (u + l);
-        } else {
-          pass_sample<kKind>(o, u, l, h[i], out + i, theta1, theta2);
-        }
-      }
-      scanner.feed(out, b1);
-    }
-    counts = scanner.finish(out);
-    return o;
-  }
   for (std::size_t b0 = 0; b0 < n; b0 += Workspace::kBlock) {
     const std::size_t b1 = std::min(n, b0 + Workspace::kBlock);
     const std::size_t len = b1 - b0;
     const auto i0 = static_cast<std::ptrdiff_t>(b0), i1 = static_cast<std::ptrdiff_t>(b1);
-    kern.eval(ws.upper_env, ju, i0, i1, ub, nullptr, nullptr);
-    if (kKind == PassKind::plain && b1 + 8 <= n) {
-      // The lower envelope straight into the output (h and out have the slack).
-      kern.eval_mean(ws.lower_env, jl, i0, i1, out + b0, ub, h + b0);
-      scanner.feed(out, b1);
-      continue;
+    if (newton) {
+      for (std::size_t r = 0; r < len; ++r) {
+        const auto at = static_cast<double>(b0 + r);
+        ub[r] = ws.upper_env(at);
+        lb[r] = ws.lower_env(at);
+      }
+    } else {
+      kern.eval(ws.upper_env, ju, i0, i1, ub, nullptr, nullptr);
+      if (kKind == PassKind::plain && b1 + 8 <= n) {
+        // The lower envelope straight into the output (h and out have the slack).
+        kern.eval_mean(ws.lower_env, jl, i0, i1, out + b0, ub, h + b0);
+        scanner.feed(out, b1);
+        continue;
+      }
+      kern.eval(ws.lower_env, jl, i0, i1, lb, nullptr, nullptr);
     }
-    kern.eval(ws.lower_env, jl, i0, i1, lb, nullptr, nullptr);
     if constexpr (kKind == PassKind::plain) {
       kern.combine(ub, lb, h + b0, out + b0, len);
     } else if constexpr (kKind == PassKind::rilling) {
@@ -442,13 +525,26 @@ PassOut fused_pass(const double* h, double* out, Workspace& ws, double theta1, d
       o.over1 += rc.over1;
       o.over2 += rc.over2;
     } else {
-      for (std::size_t r = 0; r < len; ++r) {
-        pass_sample<kKind>(o, ub[r], lb[r], h[b0 + r], out + b0 + r, theta1, theta2);
+      if constexpr (kKind == PassKind::sd) {
+        kern.sd_terms(ub, lb, h + b0, out + b0, terms, len);
+      } else {
+        kern.pyemd_terms(ub, lb, h + b0, out + b0, terms, len);
+        kern.range(h + b0, len, o.hmax, o.hmin);
       }
+      for (std::size_t k = 0; k < kSums; ++k) ws.sums[k].feed(terms + k * Workspace::kBlock, len);
     }
     scanner.feed(out, b1);
   }
   counts = scanner.finish(out);
+  if constexpr (kKind == PassKind::sd) {
+    o.d2 = ws.sums[0].result();
+    o.h2 = ws.sums[1].result();
+  } else if constexpr (kKind == PassKind::pyemd) {
+    o.new2 = ws.sums[0].result();
+    o.d2 = ws.sums[1].result();
+    o.q2 = ws.sums[2].result();
+    o.h2 = ws.sums[3].result();
+  }
   return o;
 }
 
@@ -483,8 +579,13 @@ bool build_envelopes(const double* h, Workspace& ws, const ExtremaCounts& c,
         env.build(kind, b.knots_t(), b.knots_v(), b.count);
       }
     };
-    one(ws.upper_env, ku, up);
-    one(ws.lower_env, kl, lo);
+    if (up.count > 3 && lo.count > 3 && ku == Spline::not_a_knot && kl == Spline::not_a_knot) {
+      PiecewiseCubic::build_libeemd_pair(ws.upper_env, up.knots_t(), up.knots_v(), up.count,
+                                         ws.lower_env, lo.knots_t(), lo.knots_v(), lo.count);
+    } else {
+      one(ws.upper_env, ku, up);
+      one(ws.lower_env, kl, lo);
+    }
   } else if (ku == kl) {
     PiecewiseCubic::build_pair(ku, ws.upper_env, up.knots_t(), up.knots_v(), up.count, ws.lower_env,
                                lo.knots_t(), lo.knots_v(), lo.count);
@@ -731,67 +832,6 @@ bool residue_ends(const double* r, std::size_t n, const EmdOptions& opts, double
   return false;
 }
 
-// numpy's pairwise summation (DOUBLE_pairwise_sum) of a[0][i] .. a[m - 1][i]: what np.sum
-// gives along an axis of m elements.
-double numpy_pairwise(const double* const* a, std::size_t m, std::size_t i) noexcept {
-  if (m < 8) {
-    double res = 0.0;
-    for (std::size_t j = 0; j < m; ++j) res += a[j][i];
-    return res;
-  }
-  if (m <= 128) {
-    double r[8];
-    for (std::size_t j = 0; j < 8; ++j) r[j] = a[j][i];
-    std::size_t j = 8;
-    for (; j < m - m % 8; j += 8) {
-      for (std::size_t q = 0; q < 8; ++q) r[q] += a[j + q][i];
-    }
-    double res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
-    for (; j < m; ++j) res += a[j][i];
-    return res;
-  }
-  std::size_t m2 = m / 2;
-  m2 -= m2 % 8;
-  return numpy_pairwise(a, m2, i) + numpy_pairwise(a + m2, m - m2, i);
-}
-
-double numpy_sum(const double* x, std::size_t n, std::size_t stride) noexcept {
-  if (n < 8) {
-    double res = 0.0;
-    for (std::size_t j = 0; j < n; ++j) res += x[j * stride];
-    return res;
-  }
-  if (n <= 128) {
-    double r[8];
-    for (std::size_t j = 0; j < 8; ++j) r[j] = x[j * stride];
-    std::size_t j = 8;
-    for (; j < n - n % 8; j += 8) {
-      for (std::size_t q = 0; q < 8; ++q) r[q] += x[(j + q) * stride];
-    }
-    double res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
-    for (; j < n; ++j) res += x[j * stride];
-    return res;
-  }
-  std::size_t n2 = n / 2;
-  n2 -= n2 % 8;
-  return numpy_sum(x, n2, stride) + numpy_sum(x + n2 * stride, n - n2, stride);
-}
-
-double numpy_std(const double* x, std::size_t n) {
-  if (n == 0) return 0.0;
-  const double mean = numpy_sum(x, n, 1) / static_cast<double>(n);
-  std::vector<double> d(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double v = x[i] - mean;
-    d[i] = v * v;
-  }
-  return std::sqrt(numpy_sum(d.data(), n, 1) / static_cast<double>(n));
-}
-
-double numpy_row_sum(const double* const* cols, std::size_t k, std::size_t i) noexcept {
-  return k == 1 ? cols[0][i] : cols[0][i] + numpy_pairwise(cols + 1, k - 1, i);
-}
-
 namespace {
 
 // The residue after IMF number k (0-based), with its extrema found in the same pass (into pair
@@ -829,7 +869,8 @@ ExtremaCounts next_residue(const double* x, double* r, std::size_t k, ImfSink& i
           acc[i] = 0.0;
           r[i] = x[i] - first[i];
         } else {
-          acc[i] = k < 8 ? acc[i] + imf[i] : numpy_pairwise(cols.data(), k, i);
+          const auto at = [&cols, i](std::size_t j) { return cols[j][i]; };
+          acc[i] = k < 8 ? acc[i] + imf[i] : numpy_pairwise(at, k);
           r[i] = x[i] - (first[i] + acc[i]);
         }
       }

@@ -8,6 +8,7 @@
 
 #include "boundary.hpp"
 #include "extrema.hpp"
+#include "numpy_sum.hpp"
 #include "sift/hht/decomposition.hpp"
 #include "sift/hht/options.hpp"
 #include "spline.hpp"
@@ -29,6 +30,10 @@ struct Workspace {
   unsigned cur = 0;
   PiecewiseCubic upper_env, lower_env;
   std::vector<double> upper_block, lower_block;  ///< one block of each envelope
+  /// The terms of one block's sums (four rows of kBlock) and the sums in numpy's order, for
+  /// the rules that accumulate (Cauchy SD, PyEMD's check_imf).
+  std::vector<double> terms;
+  std::vector<NumpySumStream> sums;
   /// The sum of the IMFs so far, for conventions whose residue is x - sum (PyEMD, emd 0.4);
   /// allocated on first use.
   std::vector<double> imf_sum;
@@ -103,16 +108,5 @@ bool residue_ends(const double* r, std::size_t n, const EmdOptions& opts, double
                   DecompositionStop& why) noexcept;
 
 [[nodiscard]] double sum_squares(const double* x, std::size_t n) noexcept;
-
-// numpy's arithmetic, for the conventions that reproduce Python tools bit for bit.
-/// np.add.reduce's pairwise summation (DOUBLE_pairwise_sum) of a[0][i] .. a[m - 1][i].
-[[nodiscard]] double numpy_pairwise(const double* const* a, std::size_t m, std::size_t i) noexcept;
-/// np.sum of x[0], x[stride], ... (n terms), pairwise as numpy sums.
-[[nodiscard]] double numpy_sum(const double* x, std::size_t n, std::size_t stride) noexcept;
-/// np.std (population) of x[0..n), as numpy computes it.
-[[nodiscard]] double numpy_std(const double* x, std::size_t n);
-/// Row i of np.sum(c, axis=1) for columns cols[0..k): c0 + pairwise(c1, ..., c_{k-1}).
-[[nodiscard]] double numpy_row_sum(const double* const* cols, std::size_t k,
-                                   std::size_t i) noexcept;
 
 }  // namespace sift::hht::detail

@@ -135,6 +135,41 @@ namespace {
   }
 }
 
+// libeemd's rows 2 .. n - 2 of its spline system (see LibeemdSystem), elementwise.
+[[gnu::always_inline]] inline void libeemd_rows_body(
+    const double* __restrict x, const double* __restrict y, std::size_t n, double* __restrict sub,
+    double* __restrict diag, double* __restrict sup, double* __restrict g) noexcept {
+  for (std::size_t i = 2; i + 2 <= n; ++i) {
+    const double hi = x[i + 1] - x[i], him1 = x[i] - x[i - 1];
+    sub[i - 2] = him1;
+    diag[i - 1] = 2 * (him1 + hi);
+    sup[i - 1] = hi;
+    g[i - 1] = 3.0 * ((y[i + 1] - y[i]) / hi - (y[i] - y[i - 1]) / him1);
+  }
+}
+
+// libeemd's b_i and d_i from the solved c_i (c_0 .. c_n), elementwise; cc receives c.
+[[gnu::always_inline]] inline void libeemd_coefficients_body(
+    const double* __restrict x, const double* __restrict y, std::size_t n,
+    const double* __restrict c, double* __restrict b, double* __restrict cc,
+    double* __restrict d) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double hi = x[i + 1] - x[i];
+    b[i] = (y[i + 1] - y[i]) / hi - (hi / 3.0) * (c[i + 1] + 2 * c[i]);
+    cc[i] = c[i];
+    d[i] = (c[i + 1] - c[i]) / (3.0 * hi);
+  }
+}
+
+void libeemd_rows_base(const double* x, const double* y, std::size_t n, double* sub, double* diag,
+                       double* sup, double* g) noexcept {
+  libeemd_rows_body(x, y, n, sub, diag, sup, g);
+}
+void libeemd_coefficients_base(const double* x, const double* y, std::size_t n, const double* c,
+                               double* b, double* cc, double* d) noexcept {
+  libeemd_coefficients_body(x, y, n, c, b, cc, d);
+}
+
 void pchip_interior_base(const double* t, const double* delta, std::size_t m, double* s) noexcept {
   pchip_interior_body(t, delta, m, s);
 }
@@ -162,6 +197,17 @@ __attribute__((target("avx2"))) void secants_avx2(const double* t, const double*
                                                   double* delta) noexcept {
   secants_body(t, v, m, delta);
 }
+__attribute__((target("avx2"))) void libeemd_rows_avx2(const double* x, const double* y,
+                                                       std::size_t n, double* sub, double* diag,
+                                                       double* sup, double* g) noexcept {
+  libeemd_rows_body(x, y, n, sub, diag, sup, g);
+}
+__attribute__((target("avx2"))) void libeemd_coefficients_avx2(const double* x, const double* y,
+                                                               std::size_t n, const double* c,
+                                                               double* b, double* cc,
+                                                               double* d) noexcept {
+  libeemd_coefficients_body(x, y, n, c, b, cc, d);
+}
 __attribute__((target("avx2"))) void coefficients_avx2(const double* t, std::size_t m, double* b,
                                                        double* c, double* d) noexcept {
   coefficients_body(t, m, b, c, d);
@@ -173,18 +219,25 @@ using CoefficientsFn = void (*)(const double*, std::size_t, double*, double*, do
 
 using PchipInteriorFn = void (*)(const double*, const double*, std::size_t, double*) noexcept;
 using HermiteFn = void (*)(const double*, std::size_t, const double*, double*, double*) noexcept;
+using LibeemdRowsFn = void (*)(const double*, const double*, std::size_t, double*, double*, double*,
+                               double*) noexcept;
+using LibeemdCoefficientsFn = void (*)(const double*, const double*, std::size_t, const double*,
+                                       double*, double*, double*) noexcept;
 
 struct Passes {
   SecantsFn secants = &secants_base;
   CoefficientsFn coefficients = &coefficients_base;
   PchipInteriorFn pchip_interior = &pchip_interior_base;
   HermiteFn hermite = &hermite_base;
+  LibeemdRowsFn libeemd_rows = &libeemd_rows_base;
+  LibeemdCoefficientsFn libeemd_coefficients = &libeemd_coefficients_base;
 };
 
 Passes passes() noexcept {
 #if SIFT_HHT_X86_DISPATCH
   if (avx2_enabled()) {
-    return {&secants_avx2, &coefficients_avx2, &pchip_interior_avx2, &hermite_avx2};
+    return {&secants_avx2, &coefficients_avx2, &pchip_interior_avx2,
+            &hermite_avx2, &libeemd_rows_avx2, &libeemd_coefficients_avx2};
   }
 #endif
   return {};
@@ -520,57 +573,117 @@ void PiecewiseCubic::build_newton(const double* t, const double* v, std::size_t 
   }
 }
 
-void PiecewiseCubic::build_libeemd(const double* x, const double* y, std::size_t m) {
-  t_ = x;
-  v_ = y;
-  m_ = m;
-  newton_ = false;
-  right_closed_ = true;
-  reserve(m);
-  // libeemd's emd_evaluate_spline, its expressions as written: the (m - 2) x (m - 2) system
-  // for c_1 .. c_{n-1} (n = m - 1), solved by GSL's solve_tridiag_nonsym.
-  const std::size_t n = m - 1, sys = m - 2;
-  thread_local std::vector<double> work;
-  work.resize(m + 5 * sys);
-  double* c = work.data();
-  double* diag = c + m;
-  double* sup = diag + sys;
-  double* sub = sup + sys;
-  double* g = sub + sys;
-  double* alpha = g + sys;
-  const double h0 = x[1] - x[0], h1 = x[2] - x[1];
-  const double hn1 = x[n] - x[n - 1], hn2 = x[n - 1] - x[n - 2];
-  diag[0] = h0 + 2 * h1;
-  sup[0] = h1 - h0;
-  g[0] = 3.0 / (h0 + h1) * ((y[2] - y[1]) - (h1 / h0) * (y[1] - y[0]));
-  for (std::size_t i = 2; i + 2 <= n; ++i) {
-    const double hi = x[i + 1] - x[i], him1 = x[i] - x[i - 1];
-    sub[i - 2] = him1;
-    diag[i - 1] = 2 * (him1 + hi);
-    sup[i - 1] = hi;
-    g[i - 1] = 3.0 * ((y[i + 1] - y[i]) / hi - (y[i] - y[i - 1]) / him1);
+namespace {
+
+// libeemd's emd_evaluate_spline, its expressions as written: the (m - 2) x (m - 2) system for
+// c_1 .. c_{n-1} (n = m - 1) of Engeln-Muellges & Uhlig, solved by GSL's solve_tridiag_nonsym
+// (elimination of the subdiagonal, then back substitution, alpha and z = g in place). Split into
+// its stages so that two systems can run side by side; each system's arithmetic is that of a
+// solve alone.
+struct LibeemdSystem {
+  const double* x;
+  const double* y;
+  std::size_t n, sys;
+  double *c, *diag, *sup, *sub, *g, *alpha;
+
+  // work: room for m + 5 (m - 2) doubles.
+  LibeemdSystem(const double* xx, const double* yy, std::size_t m, double* work) noexcept
+      : x(xx),
+        y(yy),
+        n(m - 1),
+        sys(m - 2),
+        c(work),
+        diag(work + m),
+        sup(diag + sys),
+        sub(sup + sys),
+        g(sub + sys),
+        alpha(g + sys) {}
+
+  void setup() noexcept {
+    const double h0 = x[1] - x[0], h1 = x[2] - x[1];
+    const double hn1 = x[n] - x[n - 1], hn2 = x[n - 1] - x[n - 2];
+    diag[0] = h0 + 2 * h1;
+    sup[0] = h1 - h0;
+    g[0] = 3.0 / (h0 + h1) * ((y[2] - y[1]) - (h1 / h0) * (y[1] - y[0]));
+    passes().libeemd_rows(x, y, n, sub, diag, sup, g);
+    sub[n - 3] = hn2 - hn1;
+    diag[n - 2] = 2 * hn2 + hn1;
+    g[n - 2] = 3.0 / (hn1 + hn2) * ((hn2 / hn1) * (y[n] - y[n - 1]) - (y[n - 1] - y[n - 2]));
+    alpha[0] = diag[0];
   }
-  sub[n - 3] = hn2 - hn1;
-  diag[n - 2] = 2 * hn2 + hn1;
-  g[n - 2] = 3.0 / (hn1 + hn2) * ((hn2 / hn1) * (y[n] - y[n - 1]) - (y[n - 1] - y[n - 2]));
-  // GSL: elimination of the subdiagonal, then back substitution (alpha and z = g in place).
-  alpha[0] = diag[0];
-  for (std::size_t i = 1; i < sys; ++i) {
+  void eliminate(std::size_t i) noexcept {  // 1 <= i < sys
     const double r = sub[i - 1] / alpha[i - 1];
     alpha[i] = diag[i] - r * sup[i - 1];
     g[i] = g[i] - r * g[i - 1];
   }
-  double* sol = c + 1;
-  sol[sys - 1] = g[sys - 1] / alpha[sys - 1];
-  for (std::size_t i = sys - 1; i-- > 0;) sol[i] = (g[i] - sup[i] * sol[i + 1]) / alpha[i];
-  c[0] = c[1] + (h0 / h1) * (c[1] - c[2]);
-  c[n] = c[n - 1] + (hn1 / hn2) * (c[n - 1] - c[n - 2]);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double hi = x[i + 1] - x[i];
-    b_[i] = (y[i + 1] - y[i]) / hi - (hi / 3.0) * (c[i + 1] + 2 * c[i]);
-    c_[i] = c[i];
-    d_[i] = (c[i + 1] - c[i]) / (3.0 * hi);
+  void last() noexcept { c[sys] = g[sys - 1] / alpha[sys - 1]; }
+  void substitute(std::size_t i) noexcept {  // i = sys - 2 down to 0
+    c[i + 1] = (g[i] - sup[i] * c[i + 2]) / alpha[i];
   }
+  void coefficients(double* b, double* cc, double* d) const noexcept {
+    const double h0 = x[1] - x[0], h1 = x[2] - x[1];
+    const double hn1 = x[n] - x[n - 1], hn2 = x[n - 1] - x[n - 2];
+    c[0] = c[1] + (h0 / h1) * (c[1] - c[2]);
+    c[n] = c[n - 1] + (hn1 / hn2) * (c[n - 1] - c[n - 2]);
+    passes().libeemd_coefficients(x, y, n, c, b, cc, d);
+  }
+};
+
+inline std::size_t libeemd_work(std::size_t m) noexcept { return m + 5 * (m - 2); }
+
+}  // namespace
+
+void PiecewiseCubic::use_libeemd(const double* t, const double* v, std::size_t m) {
+  t_ = t;
+  v_ = v;
+  m_ = m;
+  newton_ = false;
+  right_closed_ = true;
+  reserve(m);
+}
+
+void PiecewiseCubic::build_libeemd(const double* x, const double* y, std::size_t m) {
+  use_libeemd(x, y, m);
+  thread_local std::vector<double> work;
+  work.resize(libeemd_work(m));
+  LibeemdSystem s(x, y, m, work.data());
+  s.setup();
+  for (std::size_t i = 1; i < s.sys; ++i) s.eliminate(i);
+  s.last();
+  for (std::size_t i = s.sys - 1; i-- > 0;) s.substitute(i);
+  s.coefficients(b_.data(), c_.data(), d_.data());
+}
+
+void PiecewiseCubic::build_libeemd_pair(PiecewiseCubic& p, const double* pt, const double* pv,
+                                        std::size_t pm, PiecewiseCubic& q, const double* qt,
+                                        const double* qv, std::size_t qm) {
+  p.use_libeemd(pt, pv, pm);
+  q.use_libeemd(qt, qv, qm);
+  thread_local std::vector<double> work;
+  work.resize(libeemd_work(pm) + libeemd_work(qm));
+  LibeemdSystem a(pt, pv, pm, work.data());
+  LibeemdSystem b(qt, qv, qm, work.data() + libeemd_work(pm));
+  a.setup();
+  b.setup();
+  // Both eliminations side by side, then both substitutions (each a chain of divisions).
+  const std::size_t both = std::min(a.sys, b.sys);
+  for (std::size_t i = 1; i < both; ++i) {
+    a.eliminate(i);
+    b.eliminate(i);
+  }
+  for (std::size_t i = both; i < a.sys; ++i) a.eliminate(i);
+  for (std::size_t i = both; i < b.sys; ++i) b.eliminate(i);
+  a.last();
+  b.last();
+  std::size_t ia = a.sys - 1, ib = b.sys - 1;
+  while (ia > 0 && ib > 0) {
+    a.substitute(--ia);
+    b.substitute(--ib);
+  }
+  while (ia > 0) a.substitute(--ia);
+  while (ib > 0) b.substitute(--ib);
+  a.coefficients(p.b_.data(), p.c_.data(), p.d_.data());
+  b.coefficients(q.b_.data(), q.c_.data(), q.d_.data());
 }
 
 double PiecewiseCubic::operator()(double x) const noexcept {

@@ -29,6 +29,11 @@ class PiecewiseCubic {
   /// & Uhlig's system for the c_i, GSL's tridiagonal elimination, its b_i and d_i), evaluated
   /// as libeemd does: a sample on an interior knot belongs to the segment on its left.
   void build_libeemd(const double* t, const double* v, std::size_t m);
+  /// p.build_libeemd(pt, pv, pm) and q.build_libeemd(qt, qv, qm) with the two solves
+  /// interleaved (bitwise the same).
+  static void build_libeemd_pair(PiecewiseCubic& p, const double* pt, const double* pv,
+                                 std::size_t pm, PiecewiseCubic& q, const double* qt,
+                                 const double* qv, std::size_t qm);
   /// Whether segment j covers (t_j, t_{j+1}] rather than [t_j, t_{j+1}).
   [[nodiscard]] bool right_closed() const noexcept { return right_closed_; }
 
@@ -51,6 +56,7 @@ class PiecewiseCubic {
   [[nodiscard]] double operator()(double x) const noexcept;
 
  private:
+  void use_libeemd(const double* t, const double* v, std::size_t m);
   void build_cubic(bool not_a_knot);
   void build_parabola();
   void build_hermite_from_slopes();  // slopes in b_

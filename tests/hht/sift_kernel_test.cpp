@@ -25,6 +25,7 @@
 #include "../../hht/src/simd.hpp"
 #include "emd_signals.hpp"
 #include "sift/hht/emd.hpp"
+#include "sift/hht/presets.hpp"
 
 namespace {
 
@@ -195,9 +196,17 @@ TEST(SiftKernelTest, Avx512Avx2AndBaselineKernelsGiveTheSameBits) {
   for (std::size_t n : {100U, 1000U, 5000U}) {
     for (int kind = 0; kind < 4; ++kind) {
       const auto x = kernel_signal(n, kind, 11);
+      // The four stop rules under Sift's convention, then the presets whose passes differ
+      // (numpy-order sums, libeemd's spline passes).
+      std::vector<EmdOptions> opts;
       for (auto rule : {sift::hht::StopRule::fixed, sift::hht::StopRule::s_number,
                         sift::hht::StopRule::cauchy_sd, sift::hht::StopRule::rilling}) {
-        const EmdOptions o{.sifting = {.rule = rule}};
+        opts.push_back(EmdOptions{.sifting = {.rule = rule}});
+      }
+      for (const char* name : {"pyemd", "libeemd", "emd", "matlab"}) {
+        opts.push_back(sift::hht::preset(name));
+      }
+      for (const EmdOptions& o : opts) {
         d::set_avx2_enabled(false);
         const auto a = sift::hht::emd(x, o);
         for (bool wide : {false, true}) {

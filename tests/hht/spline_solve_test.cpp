@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -201,38 +202,63 @@ std::vector<double> coeffs(const d::PiecewiseCubic& p) {
   return out;
 }
 
-TEST(SplineSolveTest, PairEqualsTwoSingleBuildsAndAvx2EqualsBaseline) {
-  std::mt19937_64 rng(99);
+// For every pair of knot counts in `sizes`: the pair build gives the bits of two single builds,
+// and with the AVX2 passes the bits of the baseline ones.
+template <class Single, class Pair>
+void check_pair_and_avx2(std::uint64_t seed, const std::vector<std::size_t>& sizes,
+                         const Single& single, const Pair& pair) {
+  std::mt19937_64 rng(seed);
   std::vector<double> pt, pv, qt, qv;
   const bool had = d::avx2_enabled();
-  const std::size_t sizes[] = {1, 2, 3, 4, 5, 6, 7, 8, 11, 40, 41, 200};
-  for (Spline kind : {Spline::not_a_knot, Spline::natural, Spline::pchip, Spline::akima}) {
-    for (std::size_t pm : sizes) {
-      for (std::size_t qm : sizes) {
-        random_knots(pm, 4.0, 0.0, rng, pt, pv);
-        random_knots(qm, 4.0, 0.5, rng, qt, qv);
-        std::vector<double> ref_p, ref_q;
-        for (bool avx2 : {false, true}) {
-          d::set_avx2_enabled(avx2);
-          d::PiecewiseCubic a(pm), b(qm), c, e;
-          a.build(kind, pt.data(), pv.data(), pm);
-          b.build(kind, qt.data(), qv.data(), qm);
-          d::PiecewiseCubic::build_pair(kind, c, pt.data(), pv.data(), pm, e, qt.data(), qv.data(),
-                                        qm);
-          EXPECT_EQ(coeffs(a), coeffs(c)) << pm << " " << qm;
-          EXPECT_EQ(coeffs(b), coeffs(e)) << pm << " " << qm;
-          if (!avx2) {
-            ref_p = coeffs(a);
-            ref_q = coeffs(b);
-          } else {
-            EXPECT_EQ(ref_p, coeffs(a)) << "AVX2 vs baseline " << pm;
-            EXPECT_EQ(ref_q, coeffs(b)) << "AVX2 vs baseline " << qm;
-          }
+  for (std::size_t pm : sizes) {
+    for (std::size_t qm : sizes) {
+      random_knots(pm, 4.0, 0.0, rng, pt, pv);
+      random_knots(qm, 4.0, 0.5, rng, qt, qv);
+      std::vector<double> ref_p, ref_q;
+      for (bool avx2 : {false, true}) {
+        d::set_avx2_enabled(avx2);
+        d::PiecewiseCubic a(pm), b(qm), c, e;
+        single(a, pt.data(), pv.data(), pm);
+        single(b, qt.data(), qv.data(), qm);
+        pair(c, pt.data(), pv.data(), pm, e, qt.data(), qv.data(), qm);
+        EXPECT_EQ(coeffs(a), coeffs(c)) << pm << " " << qm;
+        EXPECT_EQ(coeffs(b), coeffs(e)) << pm << " " << qm;
+        EXPECT_EQ(a.right_closed(), c.right_closed());
+        if (!avx2) {
+          ref_p = coeffs(a);
+          ref_q = coeffs(b);
+        } else {
+          EXPECT_EQ(ref_p, coeffs(a)) << "AVX2 vs baseline " << pm;
+          EXPECT_EQ(ref_q, coeffs(b)) << "AVX2 vs baseline " << qm;
         }
       }
     }
   }
   d::set_avx2_enabled(had);
+}
+
+TEST(SplineSolveTest, PairEqualsTwoSingleBuildsAndAvx2EqualsBaseline) {
+  for (Spline kind : {Spline::not_a_knot, Spline::natural, Spline::pchip, Spline::akima}) {
+    check_pair_and_avx2(
+        99, {1, 2, 3, 4, 5, 6, 7, 8, 11, 40, 41, 200},
+        [kind](d::PiecewiseCubic& p, const double* t, const double* v, std::size_t m) {
+          p.build(kind, t, v, m);
+        },
+        [kind](d::PiecewiseCubic& p, const double* pt, const double* pv, std::size_t pm,
+               d::PiecewiseCubic& q, const double* qt, const double* qv, std::size_t qm) {
+          d::PiecewiseCubic::build_pair(kind, p, pt, pv, pm, q, qt, qv, qm);
+        });
+  }
+}
+
+TEST(SplineSolveTest, LibeemdPairEqualsTwoSingleBuildsAndAvx2EqualsBaseline) {
+  // libeemd's spline (m >= 4 knots): the interleaved pair and the AVX2 passes keep its bits.
+  check_pair_and_avx2(
+      5, {4, 5, 6, 7, 8, 11, 40, 41, 200},
+      [](d::PiecewiseCubic& p, const double* t, const double* v, std::size_t m) {
+        p.build_libeemd(t, v, m);
+      },
+      &d::PiecewiseCubic::build_libeemd_pair);
 }
 
 }  // namespace
