@@ -46,6 +46,30 @@ std::size_t sign_changes(const double* x, std::size_t n) noexcept {
   return c;
 }
 
+// The amplitude of order mask k along the signal: mask.amplitude times sqrt(2) times the local
+// RMS of the residue being sifted, over two periods of the order centred on each sample (at
+// least 8 samples; the whole signal where the shaft stands still). A sweep's responses swell and
+// fade through resonances: a mask that follows them keeps the same ratio to the signal
+// everywhere, where one constant amplitude is too weak at a resonance and too strong between.
+void local_amplitude(const double* r, std::size_t n, const MaskOptions& mask, std::size_t k,
+                     std::vector<double>& out) {
+  std::vector<double> cum(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) cum[i + 1] = cum[i] + r[i] * r[i];
+  out.resize(n);
+  const double* phi = mask.shaft_angle.data();
+  const double order = mask.orders[k];
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 < n ? i + 1 : i;
+    const double step = b > a ? order * std::abs(phi[b] - phi[a]) / static_cast<double>(b - a) : 0;
+    double len = step > 0.0 ? 2.0 * 2.0 * std::numbers::pi / step : static_cast<double>(n);
+    len = std::clamp(len, 8.0, static_cast<double>(n));
+    const auto half = static_cast<std::size_t>(len / 2.0);
+    const std::size_t lo = i > half ? i - half : 0, hi = std::min(n, i + half + 1);
+    const double ms = (cum[hi] - cum[lo]) / static_cast<double>(hi - lo);
+    out[i] = mask.amplitude * std::sqrt(2.0 * std::max(ms, 0.0));
+  }
+}
+
 }  // namespace
 
 void MaskOptions::validate() const {
@@ -54,10 +78,34 @@ void MaskOptions::validate() const {
   }
   if (!(amplitude > 0.0) || !std::isfinite(amplitude)) fail("amplitude", amplitude, "(0, inf)");
   if (phases < 1 || phases > 64) fail("phases", static_cast<double>(phases), "[1, 64]");
+  if (refinements > 16) fail("refinements", static_cast<double>(refinements), "[0, 16]");
   if (!(step > 1.0) || !std::isfinite(step)) fail("step", step, "(1, inf)");
   if (max_imfs < 1) fail("max_imfs", 0.0, "[1, inf)");
   if (!(sift_threshold >= 0.0) || !std::isfinite(sift_threshold)) {
     fail("sift_threshold", sift_threshold, "[0, inf)");
+  }
+  for (double o : orders) {
+    if (!(o > 0.0) || !std::isfinite(o)) fail("orders[i]", o, "(0, inf)");
+  }
+  if (!orders.empty()) {
+    for (std::size_t i = 0; i < shaft_angle.size(); ++i) {
+      if (!std::isfinite(shaft_angle[i])) {
+        throw std::invalid_argument("hht::MaskOptions: shaft_angle[" + std::to_string(i) +
+                                    "] is not finite");
+      }
+    }
+    for (double o : orders) {
+      for (std::size_t i = 1; i < shaft_angle.size(); ++i) {
+        if (o * std::abs(shaft_angle[i] - shaft_angle[i - 1]) >= std::numbers::pi) {
+          std::ostringstream os;
+          os.precision(6);
+          os << "hht::MaskOptions: the mask of order " << o << " reaches Nyquist at sample " << i
+             << " (" << o * std::abs(shaft_angle[i] - shaft_angle[i - 1]) / std::numbers::pi / 2.0
+             << " cycles per sample; at most 0.5)";
+          throw std::invalid_argument(os.str());
+        }
+      }
+    }
   }
 }
 
@@ -72,9 +120,17 @@ Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts, const 
   detail::Workspace ws(n, opts);
   std::vector<double> work(n), sifted(n), acc(n);
   // The mask frequencies.
+  const bool tracked = !mask.orders.empty();
+  if (tracked && mask.shaft_angle.size() != n) {
+    throw std::invalid_argument("hht::mask_emd: shaft_angle has " +
+                                std::to_string(mask.shaft_angle.size()) +
+                                " values for a signal of " + std::to_string(n) + " samples");
+  }
   std::vector<double> freqs = mask.frequencies;
   std::size_t kmax = mask.max_imfs;
-  if (freqs.empty()) {
+  if (tracked) {
+    kmax = std::min(kmax, mask.orders.size());
+  } else if (freqs.empty()) {
     (void)next_imf(x.data(), work.data(), ws, opts);
     const double z =
         static_cast<double>(sign_changes(work.data(), n)) / static_cast<double>(n) / 4.0;
@@ -90,34 +146,57 @@ Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts, const 
   DecompositionStop stop = DecompositionStop::max_imfs;
   std::vector<const double*> phase_cols(mask.phases);
   std::vector<double> phase_imfs(n * mask.phases);
+  std::vector<double> amp_track;
+  std::vector<double> source(n);
   for (std::size_t k = 0; k < kmax; ++k) {
     if (k > 0) sd = detail::numpy_std(imfs.data() + (k - 1) * n, n);
     const double amp = mask.amplitude * sd;
-    const double zf = freqs[k] * 2.0 * std::numbers::pi;
+    const double zf = tracked ? 0.0 : freqs[k] * 2.0 * std::numbers::pi;
+    const double order = tracked ? mask.orders[k] : 0.0;
     bool go_on = false;
     ImfStats st;
     st.converged = true;
-    for (std::size_t p = 0; p < mask.phases; ++p) {
-      const double phi = static_cast<double>(p) * phase_step;
-      double* m = work.data();
-      for (std::size_t i = 0; i < n; ++i) m[i] = amp * std::cos(zf * static_cast<double>(i) + phi);
-      for (std::size_t i = 0; i < n; ++i) acc[i] = residual[i] + m[i];
-      const detail::SiftResult s = detail::sift_imf(acc.data(), sifted.data(), ws, opts);
-      if (!s.extracted) std::copy(acc.begin(), acc.end(), sifted.begin());
-      go_on |= s.extracted && s.stats.stop != SiftStop::few_extrema;
-      double* col = phase_imfs.data() + p * n;
-      for (std::size_t i = 0; i < n; ++i) col[i] = sifted[i] - m[i];
-      phase_cols[p] = col;
-      st.siftings = std::max(st.siftings, s.stats.siftings);
-      st.converged = st.converged && (!s.extracted || s.stats.stop != SiftStop::max_siftings);
-      st.stop = s.stats.stop;
-    }
-    // np.mean(axis=1): the row sums, numpy's order, over P.
     imfs.resize((k + 1) * n);
     double* imf = imfs.data() + k * n;
-    for (std::size_t i = 0; i < n; ++i) {
-      imf[i] = detail::numpy_row_sum(phase_cols.data(), mask.phases, i) /
-               static_cast<double>(mask.phases);
+    // One masked extraction from `in` into imf; order masks repeat it on their own IMF
+    // (mask.refinements times), each time giving back to the residue what the mask rejects.
+    const auto extract = [&](const double* in) {
+      if (tracked) local_amplitude(in, n, mask, k, amp_track);
+      unsigned most = 0;  // siftings of the longest phase
+      for (std::size_t p = 0; p < mask.phases; ++p) {
+        const double phi = static_cast<double>(p) * phase_step;
+        double* m = work.data();
+        if (tracked) {
+          const double* angle = mask.shaft_angle.data();
+          const double* a = amp_track.data();
+          for (std::size_t i = 0; i < n; ++i) m[i] = a[i] * std::cos(order * angle[i] + phi);
+        } else {
+          for (std::size_t i = 0; i < n; ++i) {
+            m[i] = amp * std::cos(zf * static_cast<double>(i) + phi);
+          }
+        }
+        for (std::size_t i = 0; i < n; ++i) acc[i] = in[i] + m[i];
+        const detail::SiftResult s = detail::sift_imf(acc.data(), sifted.data(), ws, opts);
+        if (!s.extracted) std::copy(acc.begin(), acc.end(), sifted.begin());
+        go_on |= s.extracted && s.stats.stop != SiftStop::few_extrema;
+        double* col = phase_imfs.data() + p * n;
+        for (std::size_t i = 0; i < n; ++i) col[i] = sifted[i] - m[i];
+        phase_cols[p] = col;
+        most = std::max(most, s.stats.siftings);
+        st.converged = st.converged && (!s.extracted || s.stats.stop != SiftStop::max_siftings);
+        st.stop = s.stats.stop;
+      }
+      st.siftings += most;
+      // np.mean(axis=1): the row sums, numpy's order, over P.
+      for (std::size_t i = 0; i < n; ++i) {
+        imf[i] = detail::numpy_row_sum(phase_cols.data(), mask.phases, i) /
+                 static_cast<double>(mask.phases);
+      }
+    };
+    extract(residual.data());
+    for (std::size_t r = 0; tracked && r < mask.refinements; ++r) {
+      std::copy(imf, imf + n, source.begin());
+      extract(source.data());
     }
     const detail::ExtremaCounts c = detail::count_extrema(imf, n, ws.rule);
     st.maxima = c.maxima;

@@ -37,7 +37,7 @@ void run(const Args& a, const sift::cli::Globals& g) {
     throw sift::cli::InputError("sift compare draws a picture: give --png FILE or --svg FILE");
   }
   sift::cli::check_plot_outputs(a.plot);
-  const sift::cli::Channel ch = sift::cli::load_input(a.in);
+  const auto [ch, rpm] = sift::cli::load_decomposition_input(a.in, a.emd);
   const double fs = ch.sample_rate;
   if (ch.samples.size() < 2 * a.frame) {
     throw sift::cli::InputError(
@@ -68,7 +68,7 @@ void run(const Args& a, const sift::cli::Globals& g) {
   const double df = fs / static_cast<double>(so.fft_size());
   sa.bins = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(fmax / df)));
   sa.decimate = a.hop;
-  const sift::cli::HhtRun h = sift::cli::run_hht(ch, a.emd, sa, g);
+  const sift::cli::HhtRun h = sift::cli::run_hht(ch, a.emd, sa, g, rpm);
   const fft::RowMatrix<double> hmap = h.spectrum.dense();
 
   const std::string label = "amplitude (dB)";

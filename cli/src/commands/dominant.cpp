@@ -44,9 +44,10 @@ struct Args {
 
 namespace plot = sift::cli::plot;
 
-sift::cli::Table hht_track(const sift::cli::Channel& ch, const Args& a, double lo, double hi,
-                           const sift::cli::Globals& g, std::optional<plot::Heatmap>& map) {
-  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g);
+sift::cli::Table hht_track(const sift::cli::Channel& ch, std::span<const double> rpm, const Args& a,
+                           double lo, double hi, const sift::cli::Globals& g,
+                           std::optional<plot::Heatmap>& map) {
+  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm);
   if (a.plot.wanted()) {
     const bool energy = r.spectrum.value == hht::SpectrumValue::energy;
     map = sift::cli::time_frequency_map(
@@ -115,10 +116,10 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
     lo = b.lo;
     if (b.hi > 0.0) hi = b.hi;
   }
-  const sift::cli::Channel ch = sift::cli::load_input(a.in);
+  const auto [ch, rpm] = sift::cli::load_decomposition_input(a.in, a.emd);
   std::optional<plot::Heatmap> map;
-  sift::cli::Table t =
-      a.method == "hht" ? hht_track(ch, a, lo, hi, g, map) : stft_track(ch, a, lo, hi, map);
+  sift::cli::Table t = a.method == "hht" ? hht_track(ch, rpm, a, lo, hi, g, map)
+                                         : stft_track(ch, a, lo, hi, map);
   if (!a.output.empty()) {
     sift::cli::Table shifted = t;
     for (double& v : shifted.columns[0]) v += ch.start_time.value_or(0.0);

@@ -78,10 +78,10 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   if (!a.output.empty()) sift::cli::check_writable(a.output);
   sift::cli::check_plot_outputs(a.plot);
   if (!a.summary.empty()) sift::cli::check_writable(a.summary);
-  const sift::cli::Channel ch = sift::cli::load_input(a.in);
+  const auto [ch, rpm] = sift::cli::load_decomposition_input(a.in, a.emd);
   const std::size_t n = ch.samples.size();
   const auto t0 = std::chrono::steady_clock::now();
-  const hht::Decomposition d = sift::cli::decompose(ch.samples, a.emd, g, ch.sample_rate);
+  const hht::Decomposition d = sift::cli::decompose(ch.samples, a.emd, g, ch.sample_rate, rpm);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

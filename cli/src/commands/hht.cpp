@@ -31,8 +31,8 @@ struct Args {
   sift::cli::SpectrumArgs spectrum;
   double smooth_time = 0.0;
   double smooth_freq = 0.0;
-  std::string rpm_column;
   bool rpm_manifest = false;
+  std::string view;  // time | orders; empty: orders when a shaft speed is given
   double order_max = 20.0;
   std::size_t order_bins = 200;
   std::size_t rpm_bins = 50;
@@ -113,13 +113,20 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   ro.allow_nonfinite = a.in.allow_nonfinite;
   const sift::cli::Signal sig = sift::cli::read_signal(a.in.path, ro);
   const sift::cli::Channel ch = sift::cli::select_channel(sig, a.in.channel);
-  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g);
+  // The shaft speed, for order masks and the engine-order view.
+  std::vector<double> rpm;
+  if (a.rpm_manifest) {
+    rpm = rpm_from_manifest(a.in.path, sig, ch);
+  } else if (!a.emd.rpm_column.empty()) {
+    rpm = sift::cli::shaft_speed(a.emd, sig, ch);
+  }
+  if (a.view == "orders" && rpm.empty()) {
+    throw InputError("--view orders needs the shaft speed: --rpm-column NAME or --rpm-from-manifest");
+  }
+  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm);
   const sift::cli::Provenance prov = sift::cli::provenance(cmd, g);
 
-  if (!a.rpm_column.empty() || a.rpm_manifest) {
-    const std::vector<double> rpm = a.rpm_manifest
-                                        ? rpm_from_manifest(a.in.path, sig, ch)
-                                        : sift::cli::select_channel(sig, a.rpm_column).samples;
+  if (a.view == "orders" || (a.view.empty() && !rpm.empty())) {
     hht::OrderSpectrumOptions oo;
     oo.orders = {0.0, a.order_max, a.order_bins, hht::FrequencyScale::linear};
     oo.rpm_bins = a.rpm_bins;
@@ -182,11 +189,13 @@ void setup(CLI::App& app, sift::cli::Globals& g) {
   cmd->add_option("--smooth-freq", a->smooth_freq,
                   "Gaussian smoothing for display, sigma in frequency (order) bins")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--rpm-column", a->rpm_column,
-                  "Engine-order view: the input column holding the shaft speed in rpm");
   cmd->add_flag("--rpm-from-manifest", a->rpm_manifest,
-                "Engine-order view: the rpm track from IN.manifest.json (sift simulate)")
+                "The shaft speed from IN.manifest.json (sift simulate) instead of --rpm-column")
       ->excludes("--rpm-column");
+  cmd->add_option("--view", a->view,
+                  "time (time x frequency) or orders (rpm x engine order); default: orders when "
+                  "a shaft speed is given (--rpm-column, --rpm-from-manifest), time otherwise")
+      ->check(CLI::IsMember({"time", "orders"}));
   cmd->add_option("--order-max", a->order_max, "Engine-order view: highest order")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--order-bins", a->order_bins, "Engine-order view: order bins")

@@ -37,8 +37,8 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   }
   std::optional<sift::cli::Band> band;
   if (!a.band.empty()) band = sift::cli::parse_band(a.band, "--band");
-  const sift::cli::Channel ch = sift::cli::load_input(a.in);
-  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g);
+  const auto [ch, rpm] = sift::cli::load_decomposition_input(a.in, a.emd);
+  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm);
   const auto m = hht::marginal_spectrum(r.spectrum);
   const sift::cli::Provenance prov = sift::cli::provenance(cmd, g);
   const std::string value_name = a.spectrum.value;

@@ -4,7 +4,10 @@
 #include <fmt/core.h>
 
 #include <charconv>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <string_view>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -102,13 +105,19 @@ void add_emd_options(CLI::App* cmd, EmdArgs& a, const std::string& method_flag) 
   cmd->add_option("--spline", a.spline, "Envelope spline: not-a-knot | natural | pchip | akima");
   cmd->add_option("--boundary", a.boundary, "mirror | linear | none | antisymmetric");
   cmd->add_option("--mask", a.mask,
-                  "Masking signals, one per IMF: 'zc' (automatic, the emd package's mask_sift) or "
-                  "frequencies in Hz, e.g. 64,32 (method emd)");
+                  "Masking signals, one per IMF (method emd): 'zc' (automatic, the emd package's "
+                  "mask_sift), frequencies in Hz highest first (64,32), or engine orders that "
+                  "the masks follow along the shaft speed (orders:4,2, with --rpm-column)");
   cmd->add_option("--mask-phases", a.mask_phases, "Phases of each mask, averaged")
       ->check(CLI::Range(1, 64));
   cmd->add_option("--mask-amplitude", a.mask_amplitude,
                   "Mask amplitude over std(x) for IMF 1, over std(IMF k-1) after it")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--rpm-column", a.rpm_column,
+                  "Shaft speed in rpm, a column of IN (or of --rpm-file): what --mask orders:... "
+                  "follows");
+  cmd->add_option("--rpm-file", a.rpm_file,
+                  "File holding the --rpm-column (default: IN itself); same samples and rate as IN");
   cmd->add_option("--ensemble", a.ensemble, "Ensemble size (eemd/ceemdan/iceemdan)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--noise", a.noise, "Noise std relative to std(x)")
@@ -164,27 +173,65 @@ void warn_if_suspect(const hht::Decomposition& d, const Globals& g) {
 
 namespace {
 
-hht::MaskOptions mask_options(const EmdArgs& a, double fs) {
+constexpr std::string_view kOrders = "orders:";
+
+// The positive numbers of a comma-separated list; InputError naming the --mask value otherwise.
+std::vector<double> mask_numbers(const std::string& spec, std::string_view list,
+                                 const char* what) {
+  std::vector<double> out;
+  while (true) {
+    const auto comma = list.find(',');
+    const std::string_view item = list.substr(0, comma);
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !(v > 0.0) ||
+        !std::isfinite(v)) {
+      throw InputError(fmt::format(
+          "--mask '{}': '{}' is not {}; write zc, F1,F2,... in Hz or orders:O1,O2,...", spec,
+          item, what));
+    }
+    out.push_back(v);
+    if (comma == std::string_view::npos) return out;
+    list.remove_prefix(comma + 1);
+  }
+}
+
+hht::MaskOptions mask_options(const EmdArgs& a, double fs, std::span<const double> rpm) {
   hht::MaskOptions m;
   m.amplitude = a.mask_amplitude;
   m.phases = a.mask_phases;
   if (a.mask == "zc") return m;
-  std::string_view rest(a.mask);
-  while (true) {
-    const auto comma = rest.find(',');
-    const std::string_view item = rest.substr(0, comma);
-    double hz = 0.0;
-    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), hz);
-    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !(hz > 0.0) ||
-        !(hz < fs / 2.0)) {
+  const std::string_view spec(a.mask);
+  if (spec.starts_with(kOrders)) {
+    m.orders = mask_numbers(a.mask, spec.substr(kOrders.size()), "an engine order above 0");
+    // The shaft angle, rad, by the trapezoid rule from the speed, and each order's mask
+    // frequency against Nyquist.
+    const std::size_t n = rpm.size();
+    m.shaft_angle.assign(n, 0.0);
+    const double k = 2.0 * std::numbers::pi / 60.0 / fs;
+    for (std::size_t i = 1; i < n; ++i) {
+      m.shaft_angle[i] = m.shaft_angle[i - 1] + k * 0.5 * (rpm[i - 1] + rpm[i]);
+    }
+    double top = 0.0;
+    for (double r : rpm) top = std::max(top, std::abs(r));
+    for (double o : m.orders) {
+      if (o * top / 60.0 >= fs / 2.0) {
+        throw InputError(fmt::format(
+            "--mask '{}': order {} at {} rpm is {} Hz, at or above Nyquist ({} Hz); drop the "
+            "order or give a trace sampled faster",
+            a.mask, o, top, o * top / 60.0, fs / 2.0));
+      }
+    }
+    m.max_imfs = m.orders.size();
+    return m;
+  }
+  for (double hz : mask_numbers(a.mask, spec, "a frequency above 0 Hz")) {
+    if (!(hz < fs / 2.0)) {
       throw InputError(fmt::format(
-          "--mask '{}': '{}' is not a frequency in (0, {}) Hz (below Nyquist); write zc or "
-          "F1,F2,... in Hz",
-          a.mask, item, fs / 2.0));
+          "--mask '{}': {} Hz is at or above Nyquist ({} Hz); give frequencies below it", a.mask,
+          hz, fs / 2.0));
     }
     m.frequencies.push_back(hz / fs);
-    if (comma == std::string_view::npos) break;
-    rest.remove_prefix(comma + 1);
   }
   m.max_imfs = m.frequencies.size();
   return m;
@@ -192,8 +239,55 @@ hht::MaskOptions mask_options(const EmdArgs& a, double fs) {
 
 }  // namespace
 
+bool wants_rpm(const EmdArgs& a) noexcept { return std::string_view(a.mask).starts_with(kOrders); }
+
+std::vector<double> mask_rpm(const EmdArgs& a, const Signal& sig, const Channel& ch) {
+  if (!wants_rpm(a)) return {};
+  return shaft_speed(a, sig, ch);
+}
+
+std::vector<double> shaft_speed(const EmdArgs& a, const Signal& sig, const Channel& ch) {
+  if (a.rpm_column.empty()) {
+    throw InputError(fmt::format(
+        "--mask {} follows the shaft speed: name its column with --rpm-column (of {}, or of "
+        "--rpm-file FILE)",
+        a.mask, ch.path));
+  }
+  Channel r;
+  if (a.rpm_file.empty()) {
+    r = select_channel(sig, a.rpm_column);
+  } else {
+    r = select_channel(read_signal(a.rpm_file), a.rpm_column);
+    if (r.samples.size() != ch.samples.size() ||
+        std::abs(r.sample_rate - ch.sample_rate) > 1e-9 * ch.sample_rate) {
+      throw InputError(fmt::format(
+          "{}: --rpm-column {} has {} samples at {} Hz, {} has {} at {} Hz; they must match",
+          a.rpm_file, a.rpm_column, r.samples.size(), r.sample_rate, ch.path, ch.samples.size(),
+          ch.sample_rate));
+    }
+  }
+  for (std::size_t i = 0; i < r.samples.size(); ++i) {
+    if (!std::isfinite(r.samples[i])) {
+      throw InputError(fmt::format("{}: --rpm-column {} is not finite at sample {}", r.path,
+                                   a.rpm_column, i));
+    }
+  }
+  return std::move(r.samples);
+}
+
+DecompositionInput load_decomposition_input(const InputArgs& in, const EmdArgs& a) {
+  if (!wants_rpm(a)) return {load_input(in), {}};
+  ReadOptions ro;
+  ro.sample_rate = in.sample_rate;
+  ro.allow_nonfinite = in.allow_nonfinite;
+  const Signal sig = read_signal(in.path, ro);
+  DecompositionInput d{select_channel(sig, in.channel), {}};
+  d.rpm = mask_rpm(a, sig, d.channel);
+  return d;
+}
+
 hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const Globals& g,
-                             double fs) {
+                             double fs, std::span<const double> rpm) {
   enum class Kind { emd, eemd, ceemdan, iceemdan };
   const Kind kind = pick<Kind>("--method", a.method,
                                {{"emd", Kind::emd},
@@ -205,9 +299,13 @@ hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const 
     throw InputError(
         fmt::format("--mask works with --method emd (not {}) in this version", a.method));
   }
+  if (wants_rpm(a) && rpm.size() != x.size()) {
+    throw InputError(fmt::format("--mask {}: the shaft speed has {} values for {} samples",
+                                 a.mask, rpm.size(), x.size()));
+  }
   if (kind == Kind::emd) {
     hht::Decomposition d =
-        a.mask.empty() ? hht::emd(x, eo) : hht::mask_emd(x, eo, mask_options(a, fs));
+        a.mask.empty() ? hht::emd(x, eo) : hht::mask_emd(x, eo, mask_options(a, fs, rpm));
     warn_if_suspect(d, g);
     return d;
   }
@@ -271,14 +369,15 @@ hht::HilbertSpectrumOptions spectrum_options(const SpectrumArgs& a, std::size_t 
   return o;
 }
 
-HhtRun run_hht(const Channel& ch, const EmdArgs& e, const SpectrumArgs& s, const Globals& g) {
+HhtRun run_hht(const Channel& ch, const EmdArgs& e, const SpectrumArgs& s, const Globals& g,
+               std::span<const double> rpm) {
   const auto io = instantaneous_options(s, ch.sample_rate);
   const auto so = spectrum_options(s, ch.samples.size());
   if (so.grid.fmax != 0.0 && so.grid.fmax <= so.grid.fmin) {
     throw InputError(fmt::format("--fmax {} must be above --fmin {}", so.grid.fmax, so.grid.fmin));
   }
   HhtRun r;
-  r.decomposition = decompose(ch.samples, e, g, ch.sample_rate);
+  r.decomposition = decompose(ch.samples, e, g, ch.sample_rate, rpm);
   r.instantaneous = hht::instantaneous(r.decomposition, io);
   r.spectrum = hht::hilbert_spectrum(r.instantaneous, so);
   return r;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/command.hpp"
+#include "core/options.hpp"
 #include "io/signal.hpp"
 #include "sift/hht/decomposition.hpp"
 #include "sift/hht/instantaneous.hpp"
@@ -31,9 +32,12 @@ struct EmdArgs {
                        ///< the preset's
   std::string spline;  ///< not-a-knot | natural | pchip | akima; empty = the preset's
   std::string boundary;  ///< mirror | linear | none | antisymmetric; empty = the preset's
-  std::string mask;      ///< empty: no masks; "zc": automatic (emd 0.4); "F1,F2,...": Hz per IMF
+  std::string mask;  ///< empty: no masks; "zc": automatic (emd 0.4); "F1,F2,...": Hz per IMF;
+                     ///< "orders:O1,O2,...": masks that follow engine orders (needs rpm)
   std::size_t mask_phases = 4;
   double mask_amplitude = 1.0;
+  std::string rpm_column;  ///< shaft speed column (of IN, or of rpm_file) for order masks
+  std::string rpm_file;    ///< another file holding the rpm column (same samples as IN)
   std::size_t ensemble = 100;
   double noise = 0.2;
   std::uint64_t seed = 0;
@@ -50,9 +54,28 @@ void add_emd_options(CLI::App* cmd, EmdArgs& a, const std::string& method_flag =
 /// sifting cap, saying what to try.
 void warn_if_suspect(const hht::Decomposition& d, const Globals& g);
 /// Decomposes x with the chosen method (warn_if_suspect on the result); ensembles draw a
-/// progress bar unless quiet.
+/// progress bar unless quiet. `rpm` (one value per sample of x) is the shaft speed that
+/// order masks (--mask orders:...) follow.
 [[nodiscard]] hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a,
-                                           const Globals& g, double fs = 1.0);
+                                           const Globals& g, double fs = 1.0,
+                                           std::span<const double> rpm = {});
+
+/// Whether the arguments ask for order-tracked masks (and so for a shaft speed).
+[[nodiscard]] bool wants_rpm(const EmdArgs& a) noexcept;
+/// The shaft speed order masks follow, one value per sample of ch: --rpm-column of --rpm-file,
+/// or of the input signal itself; empty when no order masks are asked for. InputError when the
+/// column is missing, does not match ch's samples and rate, or is not finite.
+[[nodiscard]] std::vector<double> mask_rpm(const EmdArgs& a, const Signal& sig,
+                                           const Channel& ch);
+/// The --rpm-column (of --rpm-file or of the input signal), checked as for mask_rpm.
+[[nodiscard]] std::vector<double> shaft_speed(const EmdArgs& a, const Signal& sig,
+                                              const Channel& ch);
+/// The input channel and, when order masks need it, the shaft speed beside it.
+struct DecompositionInput {
+  Channel channel;
+  std::vector<double> rpm;
+};
+[[nodiscard]] DecompositionInput load_decomposition_input(const InputArgs& in, const EmdArgs& a);
 
 /// --if, --bins, --fmin, --fmax, --log, --value, --decimate, --keep-unreliable.
 struct SpectrumArgs {
@@ -77,6 +100,6 @@ struct HhtRun {
   hht::HilbertSpectrum spectrum;
 };
 [[nodiscard]] HhtRun run_hht(const Channel& ch, const EmdArgs& e, const SpectrumArgs& s,
-                             const Globals& g);
+                             const Globals& g, std::span<const double> rpm = {});
 
 }  // namespace sift::cli
