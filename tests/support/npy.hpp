@@ -37,10 +37,10 @@ inline NpyArray read_npy(const std::string& path) {
   }
   std::string header(header_len, '\0');
   in.read(header.data(), static_cast<std::streamsize>(header_len));
-  if (header.find("'<f8'") == std::string::npos ||
-      header.find("'fortran_order': False") == std::string::npos) {
-    throw std::runtime_error(path + ": want little-endian float64 in C order");
+  if (header.find("'<f8'") == std::string::npos) {
+    throw std::runtime_error(path + ": want little-endian float64");
   }
+  const bool fortran = header.find("'fortran_order': True") != std::string::npos;
   const auto open = header.find('(', header.find("'shape'"));
   const auto close = header.find(')', open);
   const std::string shape = header.substr(open + 1, close - open - 1);
@@ -53,6 +53,13 @@ inline NpyArray read_npy(const std::string& path) {
   in.read(reinterpret_cast<char*>(a.data.data()),
           static_cast<std::streamsize>(a.data.size() * sizeof(double)));
   if (!in) throw std::runtime_error(path + ": truncated");
+  if (fortran && a.cols > 1) {  // column-major on disk: transpose into row-major
+    std::vector<double> t(a.data.size());
+    for (std::size_t c = 0; c < a.cols; ++c) {
+      for (std::size_t r = 0; r < a.rows; ++r) t[r * a.cols + c] = a.data[c * a.rows + r];
+    }
+    a.data = std::move(t);
+  }
   return a;
 }
 

@@ -118,8 +118,8 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   }
   const auto [ch, rpm] = sift::cli::load_decomposition_input(a.in, a.emd);
   std::optional<plot::Heatmap> map;
-  sift::cli::Table t = a.method == "hht" ? hht_track(ch, rpm, a, lo, hi, g, map)
-                                         : stft_track(ch, a, lo, hi, map);
+  sift::cli::Table t =
+      a.method == "hht" ? hht_track(ch, rpm, a, lo, hi, g, map) : stft_track(ch, a, lo, hi, map);
   if (!a.output.empty()) {
     sift::cli::Table shifted = t;
     for (double& v : shifted.columns[0]) v += ch.start_time.value_or(0.0);

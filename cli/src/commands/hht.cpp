@@ -121,7 +121,8 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
     rpm = sift::cli::shaft_speed(a.emd, sig, ch);
   }
   if (a.view == "orders" && rpm.empty()) {
-    throw InputError("--view orders needs the shaft speed: --rpm-column NAME or --rpm-from-manifest");
+    throw InputError(
+        "--view orders needs the shaft speed: --rpm-column NAME or --rpm-from-manifest");
   }
   const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm);
   const sift::cli::Provenance prov = sift::cli::provenance(cmd, g);

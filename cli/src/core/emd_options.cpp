@@ -3,8 +3,8 @@
 
 #include <fmt/core.h>
 
-#include <charconv>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <string_view>
@@ -116,8 +116,9 @@ void add_emd_options(CLI::App* cmd, EmdArgs& a, const std::string& method_flag) 
   cmd->add_option("--rpm-column", a.rpm_column,
                   "Shaft speed in rpm, a column of IN (or of --rpm-file): what --mask orders:... "
                   "follows");
-  cmd->add_option("--rpm-file", a.rpm_file,
-                  "File holding the --rpm-column (default: IN itself); same samples and rate as IN");
+  cmd->add_option(
+      "--rpm-file", a.rpm_file,
+      "File holding the --rpm-column (default: IN itself); same samples and rate as IN");
   cmd->add_option("--ensemble", a.ensemble, "Ensemble size (eemd/ceemdan/iceemdan)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--noise", a.noise, "Noise std relative to std(x)")
@@ -176,8 +177,7 @@ namespace {
 constexpr std::string_view kOrders = "orders:";
 
 // The positive numbers of a comma-separated list; InputError naming the --mask value otherwise.
-std::vector<double> mask_numbers(const std::string& spec, std::string_view list,
-                                 const char* what) {
+std::vector<double> mask_numbers(const std::string& spec, std::string_view list, const char* what) {
   std::vector<double> out;
   while (true) {
     const auto comma = list.find(',');
@@ -186,9 +186,9 @@ std::vector<double> mask_numbers(const std::string& spec, std::string_view list,
     const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
     if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !(v > 0.0) ||
         !std::isfinite(v)) {
-      throw InputError(fmt::format(
-          "--mask '{}': '{}' is not {}; write zc, F1,F2,... in Hz or orders:O1,O2,...", spec,
-          item, what));
+      throw InputError(
+          fmt::format("--mask '{}': '{}' is not {}; write zc, F1,F2,... in Hz or orders:O1,O2,...",
+                      spec, item, what));
     }
     out.push_back(v);
     if (comma == std::string_view::npos) return out;
@@ -268,8 +268,8 @@ std::vector<double> shaft_speed(const EmdArgs& a, const Signal& sig, const Chann
   }
   for (std::size_t i = 0; i < r.samples.size(); ++i) {
     if (!std::isfinite(r.samples[i])) {
-      throw InputError(fmt::format("{}: --rpm-column {} is not finite at sample {}", r.path,
-                                   a.rpm_column, i));
+      throw InputError(
+          fmt::format("{}: --rpm-column {} is not finite at sample {}", r.path, a.rpm_column, i));
     }
   }
   return std::move(r.samples);
@@ -300,8 +300,8 @@ hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const 
         fmt::format("--mask works with --method emd (not {}) in this version", a.method));
   }
   if (wants_rpm(a) && rpm.size() != x.size()) {
-    throw InputError(fmt::format("--mask {}: the shaft speed has {} values for {} samples",
-                                 a.mask, rpm.size(), x.size()));
+    throw InputError(fmt::format("--mask {}: the shaft speed has {} values for {} samples", a.mask,
+                                 rpm.size(), x.size()));
   }
   if (kind == Kind::emd) {
     hht::Decomposition d =

@@ -32,8 +32,8 @@ struct EmdArgs {
                        ///< the preset's
   std::string spline;  ///< not-a-knot | natural | pchip | akima; empty = the preset's
   std::string boundary;  ///< mirror | linear | none | antisymmetric; empty = the preset's
-  std::string mask;  ///< empty: no masks; "zc": automatic (emd 0.4); "F1,F2,...": Hz per IMF;
-                     ///< "orders:O1,O2,...": masks that follow engine orders (needs rpm)
+  std::string mask;      ///< empty: no masks; "zc": automatic (emd 0.4); "F1,F2,...": Hz per IMF;
+                         ///< "orders:O1,O2,...": masks that follow engine orders (needs rpm)
   std::size_t mask_phases = 4;
   double mask_amplitude = 1.0;
   std::string rpm_column;  ///< shaft speed column (of IN, or of rpm_file) for order masks
@@ -65,8 +65,7 @@ void warn_if_suspect(const hht::Decomposition& d, const Globals& g);
 /// The shaft speed order masks follow, one value per sample of ch: --rpm-column of --rpm-file,
 /// or of the input signal itself; empty when no order masks are asked for. InputError when the
 /// column is missing, does not match ch's samples and rate, or is not finite.
-[[nodiscard]] std::vector<double> mask_rpm(const EmdArgs& a, const Signal& sig,
-                                           const Channel& ch);
+[[nodiscard]] std::vector<double> mask_rpm(const EmdArgs& a, const Signal& sig, const Channel& ch);
 /// The --rpm-column (of --rpm-file or of the input signal), checked as for mask_rpm.
 [[nodiscard]] std::vector<double> shaft_speed(const EmdArgs& a, const Signal& sig,
                                               const Channel& ch);

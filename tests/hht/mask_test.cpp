@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Masked sifting with masks that follow engine orders along a run-up, against signals whose
+// order components are known exactly. The run-up: 1200 -> 3000 rpm in 4 s at 1 kHz, shaft
+// angle integrated in closed form; order 2 swelling and fading (a resonance passed) and four
+// times stronger than order 4 on average, so that plain EMD mixes them (asserted, so the test
+// can fail). Correlations are over the middle 90 % (the ends carry the boundary's transients).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include "emd_signals.hpp"
+#include "sift/hht/emd.hpp"
+
+namespace {
+
+using namespace sift::hht;
+using sift::test::correlation;
+
+constexpr double kFs = 1000.0;
+constexpr std::size_t kN = 4000;
+
+struct RunUp {
+  std::vector<double> angle, order2, order4;
+};
+
+// Shaft angle phi(t) = 2 pi (r0 t + (r1 - r0) t^2 / (2 T)) / 60 for a linear ramp r0 -> r1.
+RunUp run_up(double r0, double r1, double a4 = 1.0) {
+  RunUp r;
+  const double T = static_cast<double>(kN) / kFs;
+  for (std::size_t i = 0; i < kN; ++i) {
+    const double t = static_cast<double>(i) / kFs;
+    const double phi = 2.0 * std::numbers::pi * (r0 * t + (r1 - r0) * t * t / (2.0 * T)) / 60.0;
+    r.angle.push_back(phi);
+    const double swell = 4.0 * (1.0 + 0.6 * std::sin(2.0 * std::numbers::pi * 0.3 * t));
+    r.order2.push_back(swell * std::cos(2.0 * phi));
+    r.order4.push_back(a4 * std::cos(4.0 * phi + 0.3));
+  }
+  return r;
+}
+
+double mid_corr(const std::vector<double>& a, const std::vector<double>& b) {
+  return correlation(a, b, kN / 20, kN - kN / 20);
+}
+
+std::vector<double> column(const Decomposition& d, std::size_t k) {
+  const auto c = d.imf(k);
+  return {c.begin(), c.end()};
+}
+
+TEST(OrderMasks, SeparateTwoOrdersThatPlainEmdMixes) {
+  const RunUp r = run_up(1200.0, 3000.0);
+  std::vector<double> x(kN);
+  for (std::size_t i = 0; i < kN; ++i) x[i] = r.order2[i] + r.order4[i];
+  const Decomposition plain = emd(x);
+  EXPECT_LT(mid_corr(column(plain, 0), r.order4), 0.9) << "plain EMD already separates them";
+
+  MaskOptions m;
+  m.orders = {4.0, 2.0};
+  m.shaft_angle = r.angle;
+  const Decomposition d = mask_emd(x, EmdOptions{}, m);
+  ASSERT_EQ(d.size(), 2U);
+  EXPECT_GE(mid_corr(column(d, 0), r.order4), 0.98);
+  EXPECT_GE(mid_corr(column(d, 1), r.order2), 0.99);
+  for (double v : d.residual) ASSERT_TRUE(std::isfinite(v));
+}
+
+TEST(OrderMasks, RefinementIsWhatCleansTheWeakOrder) {
+  // Without refinement the strong order 2 leaks into the order-4 IMF; the refinements take it
+  // back out (the reason they are on by default).
+  const RunUp r = run_up(1200.0, 3000.0);
+  std::vector<double> x(kN);
+  for (std::size_t i = 0; i < kN; ++i) x[i] = r.order2[i] + r.order4[i];
+  MaskOptions m;
+  m.orders = {4.0, 2.0};
+  m.shaft_angle = r.angle;
+  m.refinements = 0;
+  const double once = mid_corr(column(mask_emd(x, EmdOptions{}, m), 0), r.order4);
+  m.refinements = 2;
+  const double refined = mid_corr(column(mask_emd(x, EmdOptions{}, m), 0), r.order4);
+  EXPECT_GT(refined, once);
+}
+
+TEST(OrderMasks, AnAbsentOrderGivesASmallImf) {
+  const RunUp r = run_up(1200.0, 3000.0);
+  MaskOptions m;
+  m.orders = {4.0, 2.0};
+  m.shaft_angle = r.angle;
+  const Decomposition d = mask_emd(r.order2, EmdOptions{}, m);
+  ASSERT_EQ(d.size(), 2U);
+  double e4 = 0.0, ex = 0.0;
+  const auto c0 = d.imf(0);
+  for (std::size_t i = kN / 20; i < kN - kN / 20; ++i) {
+    e4 += c0[i] * c0[i];
+    ex += r.order2[i] * r.order2[i];
+  }
+  EXPECT_LT(e4, 0.01 * ex);
+  EXPECT_GE(mid_corr(column(d, 1), r.order2), 0.99);
+}
+
+TEST(OrderMasks, AShaftAtRestGivesFiniteImfs) {
+  // The speed falls to 0 rpm half way and stays there: the masks turn constant, nothing NaN.
+  std::vector<double> angle(kN), x(kN);
+  double phi = 0.0;
+  for (std::size_t i = 0; i < kN; ++i) {
+    const double t = static_cast<double>(i) / kFs;
+    const double rpm = t < 2.0 ? 1800.0 * (1.0 - t / 2.0) : 0.0;
+    phi += 2.0 * std::numbers::pi * rpm / 60.0 / kFs;
+    angle[i] = phi;
+    x[i] = std::cos(2.0 * phi) + 0.3 * std::cos(4.0 * phi) + 0.01 * std::sin(0.05 * t);
+  }
+  MaskOptions m;
+  m.orders = {4.0, 2.0};
+  m.shaft_angle = angle;
+  const Decomposition d = mask_emd(x, EmdOptions{}, m);
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    for (double v : d.imf(k)) ASSERT_TRUE(std::isfinite(v));
+  }
+  for (double v : d.residual) ASSERT_TRUE(std::isfinite(v));
+}
+
+TEST(OrderMasks, RefusesAMaskAboveNyquistAndAMismatchedAngle) {
+  const RunUp r = run_up(1200.0, 3000.0);
+  MaskOptions m;
+  m.orders = {12.0};  // 12 x 3000 rpm = 600 Hz > 500 Hz
+  m.shaft_angle = r.angle;
+  EXPECT_THAT([&] { (void)mask_emd(r.order2, EmdOptions{}, m); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("Nyquist")));
+  m.orders = {2.0};
+  m.shaft_angle.resize(kN / 2);
+  EXPECT_THROW((void)mask_emd(r.order2, EmdOptions{}, m), std::invalid_argument);
+  m.shaft_angle = r.angle;
+  m.orders = {-2.0};
+  EXPECT_THROW((void)mask_emd(r.order2, EmdOptions{}, m), std::invalid_argument);
+}
+
+}  // namespace
