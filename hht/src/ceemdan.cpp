@@ -20,9 +20,12 @@
 // stage, so that E_k(w_i) costs one more sifting per stage.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "common.hpp"
 #include "ensemble.hpp"
+#include "mask.hpp"
+#include "numpy_sum.hpp"
 #include "rng.hpp"
 #include "sift.hpp"
 #include "sift/hht/emd.hpp"
@@ -33,9 +36,13 @@ namespace {
 enum class Variant { ceemdan, iceemdan };
 
 struct Member {
-  Member(std::size_t n, const EmdOptions& o) : ws(n, o), y(n), mode(n), out(n) {}
+  Member(std::size_t n, const EmdOptions& o, const std::optional<MaskOptions>& mask)
+      : ws(n, o), y(n), mode(n), out(n) {
+    if (mask) scratch.emplace(n, mask->phases);
+  }
   detail::Workspace ws;
   std::vector<double> y, mode, out;
+  std::optional<detail::MaskScratch> scratch;  // masked stages only
   ImfStats stats;
   bool sifted = false;
 };
@@ -45,7 +52,15 @@ Decomposition complete_ensemble(std::span<const double> x, const EnsembleOptions
   opts.validate();
   detail::check_finite(x, fn);
   const std::size_t n = x.size();
-  const std::size_t kcap = detail::ensemble_imf_count(n, opts.emd.max_imfs);
+  std::size_t kcap = detail::ensemble_imf_count(n, opts.emd.max_imfs);
+  // Masked stages: stage k extracts E_1 with mask k, the masks resolved once on x.
+  std::optional<MaskOptions> mask = opts.mask;
+  if (mask && n > 3) {
+    detail::check_mask_length(*mask, n, fn);
+    detail::Workspace ws(n, opts.emd);
+    mask->frequencies = detail::mask_frequencies(x.data(), ws, opts.emd, *mask);
+    kcap = std::min(kcap, detail::mask_count(*mask, mask->frequencies));
+  }
   std::vector<double> r(x.begin(), x.end());
   std::vector<double> imfs;
   std::vector<ImfStats> stats;
@@ -73,9 +88,14 @@ Decomposition complete_ensemble(std::span<const double> x, const EnsembleOptions
     std::fill(acc2.begin(), acc2.end(), 0.0);
     const double sigma_r =
         variant == Variant::iceemdan && k > 0 ? detail::population_std(r.data(), n) : 0.0;
+    // Fixed masks: the emd package's amplitude rule, amplitude x std of x, then of IMF k - 1.
+    const double mask_amp =
+        mask ? mask->amplitude * (k == 0 ? detail::numpy_std(x.data(), n)
+                                         : detail::numpy_std(imfs.data() + (k - 1) * n, n))
+             : 0.0;
     detail::StatsVote vote;
     detail::ordered_ensemble<Member>(
-        members, opts.threads, [&] { return Member(n, opts.emd); },
+        members, opts.threads, [&] { return Member(n, opts.emd, mask); },
         [&](std::size_t i, Member& m) {
           double* w = noise.data() + i * n;
           if (k == 0) {
@@ -103,10 +123,18 @@ Decomposition complete_ensemble(std::span<const double> x, const EnsembleOptions
             }
           }
           for (std::size_t j = 0; j < n; ++j) m.y[j] = r[j] + beta * term[j];
-          const detail::SiftResult s = detail::sift_imf(m.y.data(), m.out.data(), m.ws, opts.emd);
-          m.sifted = s.extracted;
-          m.stats = s.stats;
-          if (!s.extracted) std::fill(m.out.begin(), m.out.end(), 0.0);
+          if (mask) {
+            const double f = mask->frequencies.empty() ? 0.0 : mask->frequencies[k];
+            const detail::MaskedImf mi = detail::masked_imf(
+                m.y.data(), m.out.data(), m.ws, opts.emd, *mask, k, f, mask_amp, *m.scratch);
+            m.sifted = true;
+            m.stats = mi.stats;
+          } else {
+            const detail::SiftResult s = detail::sift_imf(m.y.data(), m.out.data(), m.ws, opts.emd);
+            m.sifted = s.extracted;
+            m.stats = s.stats;
+            if (!s.extracted) std::fill(m.out.begin(), m.out.end(), 0.0);
+          }
           if (variant == Variant::iceemdan) {
             for (std::size_t j = 0; j < n; ++j) m.out[j] = m.y[j] - m.out[j];  // local mean
           }

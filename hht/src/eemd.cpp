@@ -10,9 +10,11 @@
 // (it carries the average of the added noise), which makes the decomposition complete.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "common.hpp"
 #include "ensemble.hpp"
+#include "mask.hpp"
 #include "rng.hpp"
 #include "sift.hpp"
 #include "sift/hht/emd.hpp"
@@ -70,11 +72,21 @@ Decomposition eemd(std::span<const double> x, const EnsembleOptions& opts) {
   if (kcap == 0) {
     return detail::assemble(x, {}, 0, residual, {}, DecompositionStop::too_few_samples);
   }
+  // Masked members share one set of masks, resolved on x (the zero-crossing rule would
+  // otherwise pick each member's own).
+  std::optional<MaskOptions> mask = opts.mask;
+  std::size_t k_max = kcap;
+  if (mask) {
+    detail::check_mask_length(*mask, n, "hht::eemd");
+    detail::Workspace ws(n, opts.emd);
+    mask->frequencies = detail::mask_frequencies(x.data(), ws, opts.emd, *mask);
+    k_max = detail::mask_count(*mask, mask->frequencies);
+  }
   const std::size_t members = opts.ensemble_size;
   const double beta = opts.noise_strength * detail::population_std(x.data(), n);
-  std::vector<double> acc(n * kcap, 0.0);
-  std::vector<double> acc2(opts.ensemble_std ? n * kcap : 0, 0.0);
-  std::vector<detail::StatsVote> votes(kcap);
+  std::vector<double> acc(n * k_max, 0.0);
+  std::vector<double> acc2(opts.ensemble_std ? n * k_max : 0, 0.0);
+  std::vector<detail::StatsVote> votes(k_max);
   std::vector<std::size_t> stop_votes(kDecompositionStopCount, 0);
 
   detail::ordered_ensemble<Member>(
@@ -86,6 +98,14 @@ Decomposition eemd(std::span<const double> x, const EnsembleOptions& opts) {
           for (std::size_t j = 0; j < n; ++j) m.y[j] += x[j];
         } else {
           std::copy(x.begin(), x.end(), m.y.begin());
+        }
+        if (mask) {
+          Decomposition d = mask_emd(m.y, opts.emd, *mask);
+          m.imfs.assign(d.imfs.data(),
+                        d.imfs.data() + d.imfs.size());  // column-major: IMF k at k n
+          m.stats = std::move(d.stats);
+          m.why = d.stop;
+          return;
         }
         detail::VectorSink sink(m.imfs, n);
         m.why = detail::decompose(m.y.data(), n, kcap, opts.emd, m.ws, sink, m.residual.data(),
@@ -101,7 +121,7 @@ Decomposition eemd(std::span<const double> x, const EnsembleOptions& opts) {
         if (opts.progress) opts.progress(i + 1, members);
       });
 
-  std::size_t k_out = kcap;
+  std::size_t k_out = k_max;
   while (k_out > 0 && votes[k_out - 1].empty()) --k_out;
   const auto count = static_cast<double>(members);
   std::vector<double> imfs(n * k_out);

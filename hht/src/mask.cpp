@@ -5,6 +5,8 @@
 // the mean over the phases. The arithmetic follows numpy where the package uses it (np.std,
 // np.mean and np.sum along rows, np.linspace for the phases), so that with preset("emd") the
 // result is the package's.
+#include "mask.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -109,6 +111,92 @@ void MaskOptions::validate() const {
   }
 }
 
+namespace detail {
+
+MaskScratch::MaskScratch(std::size_t n, std::size_t phases)
+    : work(n), acc(n), sifted(n), phase_imfs(n * phases), source(n), cols(phases) {}
+
+MaskedImf masked_imf(const double* in, double* out, Workspace& ws, const EmdOptions& opts,
+                     const MaskOptions& mask, std::size_t k, double freq, double amp,
+                     MaskScratch& s) {
+  const std::size_t n = ws.n;
+  const bool tracked = !mask.orders.empty();
+  // np.linspace(0, 2 pi, P + 1)[:P]: i * step + 0.
+  const double phase_step = 2.0 * std::numbers::pi / static_cast<double>(mask.phases);
+  const double zf = tracked ? 0.0 : freq * 2.0 * std::numbers::pi;
+  const double order = tracked ? mask.orders[k] : 0.0;
+  MaskedImf res;
+  res.stats.converged = true;
+  // One extraction from `src` into out; order masks repeat it on their own IMF, each time
+  // giving back to the residue what the mask rejects.
+  const auto extract = [&](const double* src) {
+    if (tracked) local_amplitude(src, n, mask, k, s.amp_track);
+    for (std::size_t p = 0; p < mask.phases; ++p) {
+      const double phi = static_cast<double>(p) * phase_step;
+      double* m = s.work.data();
+      if (tracked) {
+        const double* angle = mask.shaft_angle.data();
+        const double* a = s.amp_track.data();
+        for (std::size_t i = 0; i < n; ++i) m[i] = a[i] * std::cos(order * angle[i] + phi);
+      } else {
+        for (std::size_t i = 0; i < n; ++i)
+          m[i] = amp * std::cos(zf * static_cast<double>(i) + phi);
+      }
+      for (std::size_t i = 0; i < n; ++i) s.acc[i] = src[i] + m[i];
+      const SiftResult r = sift_imf(s.acc.data(), s.sifted.data(), ws, opts);
+      if (!r.extracted) std::copy(s.acc.begin(), s.acc.end(), s.sifted.begin());
+      res.go_on |= r.extracted && r.stats.stop != SiftStop::few_extrema;
+      double* col = s.phase_imfs.data() + p * n;
+      for (std::size_t i = 0; i < n; ++i) col[i] = s.sifted[i] - m[i];
+      s.cols[p] = col;
+      res.stats.siftings += r.stats.siftings;
+      res.stats.converged =
+          res.stats.converged && (!r.extracted || r.stats.stop != SiftStop::max_siftings);
+      res.stats.stop = r.stats.stop;
+    }
+    // np.mean(axis=1): the row sums, numpy's order, over P.
+    for (std::size_t i = 0; i < n; ++i) {
+      out[i] = numpy_row_sum(s.cols.data(), mask.phases, i) / static_cast<double>(mask.phases);
+    }
+  };
+  extract(in);
+  for (std::size_t r = 0; tracked && r < mask.refinements; ++r) {
+    std::copy(out, out + n, s.source.begin());
+    extract(s.source.data());
+  }
+  return res;
+}
+
+std::vector<double> mask_frequencies(const double* x, Workspace& ws, const EmdOptions& opts,
+                                     const MaskOptions& mask) {
+  if (!mask.orders.empty()) return {};
+  if (!mask.frequencies.empty()) return mask.frequencies;
+  const std::size_t n = ws.n;
+  std::vector<double> first(n), freqs;
+  (void)next_imf(x, first.data(), ws, opts);
+  const double z =
+      static_cast<double>(sign_changes(first.data(), n)) / static_cast<double>(n) / 4.0;
+  for (std::size_t k = 0; k < mask.max_imfs; ++k) {
+    freqs.push_back(z / std::pow(mask.step, static_cast<double>(k)));
+  }
+  return freqs;
+}
+
+std::size_t mask_count(const MaskOptions& mask, const std::vector<double>& freqs) noexcept {
+  const std::size_t listed = mask.orders.empty() ? freqs.size() : mask.orders.size();
+  return std::min(mask.max_imfs, listed);
+}
+
+void check_mask_length(const MaskOptions& mask, std::size_t n, const char* fn) {
+  if (!mask.orders.empty() && mask.shaft_angle.size() != n) {
+    throw std::invalid_argument(std::string(fn) + ": shaft_angle has " +
+                                std::to_string(mask.shaft_angle.size()) +
+                                " values for a signal of " + std::to_string(n) + " samples");
+  }
+}
+
+}  // namespace detail
+
 Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts, const MaskOptions& mask) {
   opts.validate();
   mask.validate();
@@ -117,87 +205,21 @@ Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts, const 
   std::vector<double> imfs, residual(x.begin(), x.end());
   std::vector<ImfStats> stats;
   if (n <= 3) return detail::assemble(x, imfs, 0, residual, {}, DecompositionStop::too_few_samples);
+  detail::check_mask_length(mask, n, "hht::mask_emd");
   detail::Workspace ws(n, opts);
-  std::vector<double> work(n), sifted(n), acc(n);
-  // The mask frequencies.
-  const bool tracked = !mask.orders.empty();
-  if (tracked && mask.shaft_angle.size() != n) {
-    throw std::invalid_argument("hht::mask_emd: shaft_angle has " +
-                                std::to_string(mask.shaft_angle.size()) +
-                                " values for a signal of " + std::to_string(n) + " samples");
-  }
-  std::vector<double> freqs = mask.frequencies;
-  std::size_t kmax = mask.max_imfs;
-  if (tracked) {
-    kmax = std::min(kmax, mask.orders.size());
-  } else if (freqs.empty()) {
-    (void)next_imf(x.data(), work.data(), ws, opts);
-    const double z =
-        static_cast<double>(sign_changes(work.data(), n)) / static_cast<double>(n) / 4.0;
-    for (std::size_t k = 0; k < kmax; ++k)
-      freqs.push_back(z / std::pow(mask.step, static_cast<double>(k)));
-  } else {
-    kmax = std::min(kmax, freqs.size());
-  }
-  // np.linspace(0, 2 pi, P + 1)[:P]: i * step + 0.
-  const double two_pi = 2.0 * std::numbers::pi;
-  const double phase_step = two_pi / static_cast<double>(mask.phases);
+  const std::vector<double> freqs = detail::mask_frequencies(x.data(), ws, opts, mask);
+  const std::size_t kmax = detail::mask_count(mask, freqs);
+  detail::MaskScratch scratch(n, mask.phases);
   double sd = detail::numpy_std(x.data(), n);
   DecompositionStop stop = DecompositionStop::max_imfs;
-  std::vector<const double*> phase_cols(mask.phases);
-  std::vector<double> phase_imfs(n * mask.phases);
-  std::vector<double> amp_track;
-  std::vector<double> source(n);
   for (std::size_t k = 0; k < kmax; ++k) {
     if (k > 0) sd = detail::numpy_std(imfs.data() + (k - 1) * n, n);
-    const double amp = mask.amplitude * sd;
-    const double zf = tracked ? 0.0 : freqs[k] * 2.0 * std::numbers::pi;
-    const double order = tracked ? mask.orders[k] : 0.0;
-    bool go_on = false;
-    ImfStats st;
-    st.converged = true;
     imfs.resize((k + 1) * n);
     double* imf = imfs.data() + k * n;
-    // One masked extraction from `in` into imf; order masks repeat it on their own IMF
-    // (mask.refinements times), each time giving back to the residue what the mask rejects.
-    const auto extract = [&](const double* in) {
-      if (tracked) local_amplitude(in, n, mask, k, amp_track);
-      unsigned most = 0;  // siftings of the longest phase
-      for (std::size_t p = 0; p < mask.phases; ++p) {
-        const double phi = static_cast<double>(p) * phase_step;
-        double* m = work.data();
-        if (tracked) {
-          const double* angle = mask.shaft_angle.data();
-          const double* a = amp_track.data();
-          for (std::size_t i = 0; i < n; ++i) m[i] = a[i] * std::cos(order * angle[i] + phi);
-        } else {
-          for (std::size_t i = 0; i < n; ++i) {
-            m[i] = amp * std::cos(zf * static_cast<double>(i) + phi);
-          }
-        }
-        for (std::size_t i = 0; i < n; ++i) acc[i] = in[i] + m[i];
-        const detail::SiftResult s = detail::sift_imf(acc.data(), sifted.data(), ws, opts);
-        if (!s.extracted) std::copy(acc.begin(), acc.end(), sifted.begin());
-        go_on |= s.extracted && s.stats.stop != SiftStop::few_extrema;
-        double* col = phase_imfs.data() + p * n;
-        for (std::size_t i = 0; i < n; ++i) col[i] = sifted[i] - m[i];
-        phase_cols[p] = col;
-        most = std::max(most, s.stats.siftings);
-        st.converged = st.converged && (!s.extracted || s.stats.stop != SiftStop::max_siftings);
-        st.stop = s.stats.stop;
-      }
-      st.siftings += most;
-      // np.mean(axis=1): the row sums, numpy's order, over P.
-      for (std::size_t i = 0; i < n; ++i) {
-        imf[i] = detail::numpy_row_sum(phase_cols.data(), mask.phases, i) /
-                 static_cast<double>(mask.phases);
-      }
-    };
-    extract(residual.data());
-    for (std::size_t r = 0; tracked && r < mask.refinements; ++r) {
-      std::copy(imf, imf + n, source.begin());
-      extract(source.data());
-    }
+    const detail::MaskedImf m =
+        detail::masked_imf(residual.data(), imf, ws, opts, mask, k, freqs.empty() ? 0.0 : freqs[k],
+                           mask.amplitude * sd, scratch);
+    ImfStats st = m.stats;
     const detail::ExtremaCounts c = detail::count_extrema(imf, n, ws.rule);
     st.maxima = c.maxima;
     st.minima = c.minima;
@@ -215,7 +237,7 @@ Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts, const 
       stop = DecompositionStop::small_residue;
       break;
     }
-    if (!go_on) {
+    if (!m.go_on) {
       stop = DecompositionStop::few_extrema;
       break;
     }

@@ -112,6 +112,7 @@ void EnsembleOptions::validate() const {
     fail(kType, "noise_strength", noise_strength, "[0, inf)");
   }
   if (threads > 4096) fail(kType, "threads", threads, "[0, 4096]");
+  if (mask) mask->validate();
 }
 
 }  // namespace sift::hht

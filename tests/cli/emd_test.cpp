@@ -122,10 +122,20 @@ TEST(SiftEmd, MasksAndDiagnostics) {
   EXPECT_THAT(j["orthogonality_emdm_definition"].get<std::string>(), HasSubstr("emd.m"));
   EXPECT_TRUE(j.contains("non_imfs"));
   EXPECT_TRUE(j["imfs"][0].contains("is_imf"));
-  const auto e = run_sift(
-      {"emd", in, "--fs", "1000", "--method", "eemd", "--mask", "zc", "-o", dir / "e.npy"});
-  EXPECT_EQ(e.exit_code, 2);
-  EXPECT_THAT(e.err, HasSubstr("--mask"));
+  // The ensembles take masks too: EEMD's members are masked EMDs with the same masks.
+  const auto e = run_sift({"emd", in, "--fs", "1000", "--method", "eemd", "--ensemble", "8",
+                           "--noise", "0.02", "--mask", "100,25", "-o", dir / "e.csv", "--quiet"});
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const Csv ec = read_csv(dir / "e.csv");
+  ASSERT_EQ(ec.header.size(), 4U);
+  double edot = 0.0, enn = 0.0, ett = 0.0;
+  for (std::size_t i = 100; i + 100 < ec.rows.size(); ++i) {
+    const double fast = std::sin(2.0 * M_PI * static_cast<double>(i) / 16.0);
+    edot += ec.rows[i][1] * fast;
+    enn += ec.rows[i][1] * ec.rows[i][1];
+    ett += fast * fast;
+  }
+  EXPECT_GT(edot / std::sqrt(enn * ett), 0.95);
 }
 
 TEST(SiftEmd, BadOptionsExitWithTwo) {

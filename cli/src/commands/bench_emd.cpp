@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -32,6 +33,8 @@ namespace hht = sift::hht;
 struct Args {
   std::vector<std::size_t> sizes = {10000, 100000, 1000000};
   std::vector<std::string> presets;  ///< empty: 10 fixed siftings
+  std::vector<double> mask;          ///< masks in cycles per sample: time each setting masked
+  std::size_t mask_phases = 4;
   sift::cli::BenchOutputArgs out;
 };
 
@@ -39,7 +42,8 @@ using sift::cli::best_time;
 
 // One setting (a preset, or the fixed-10 reference) over every size.
 void run_one(const Args& a, const sift::cli::Globals& g, const std::string& label,
-             const hht::EmdOptions& opts, nlohmann::json& records) {
+             const hht::EmdOptions& opts, nlohmann::json& records,
+             const std::optional<hht::MaskOptions>& mask = std::nullopt) {
   std::vector<double> logn, logt;
   const std::size_t first = records.size();
   for (std::size_t n : a.sizes) {
@@ -51,7 +55,7 @@ void run_one(const Args& a, const sift::cli::Globals& g, const std::string& labe
     std::size_t siftings = 0, imfs = 0;
     const double emd_s = best_time(
         [&] {
-          const hht::Decomposition d = hht::emd(x, opts);
+          const hht::Decomposition d = mask ? hht::mask_emd(x, opts, *mask) : hht::emd(x, opts);
           siftings = 0;
           for (const auto& s : d.stats) siftings += s.siftings;
           imfs = d.size();
@@ -93,7 +97,7 @@ void run_one(const Args& a, const sift::cli::Globals& g, const std::string& labe
     exponent = sxy / sxx;
   }
   for (std::size_t i = first; i < records.size(); ++i) records[i]["time_exponent"] = exponent;
-  if (!g.quiet) fmt::print("{:>10} time ~ N^{:.3f}\n", label, exponent);
+  if (!g.quiet && logn.size() >= 2) fmt::print("{:>10} time ~ N^{:.3f}\n", label, exponent);
 }
 
 void run(const Args& a, const sift::cli::Globals& g) {
@@ -115,7 +119,24 @@ void run(const Args& a, const sift::cli::Globals& g) {
     fmt::print("{:>10} {:>9} {:>11} {:>11} {:>9} {:>18} {:>9}\n", "setting", "n", "emd_s", "fft_s",
                "ratio", "ns/sample/sifting", "siftings");
   }
-  for (const auto& [label, opts] : settings) run_one(a, g, label, opts, records);
+  for (const auto& [label, opts] : settings) {
+    run_one(a, g, label, opts, records);
+    if (!a.mask.empty()) {
+      // The same setting masked: its siftings count every phase's, so the ns per sample and
+      // sifting compare directly with the plain line above (a masked IMF with P phases should
+      // cost about P plain siftings of it).
+      hht::MaskOptions m;
+      m.frequencies = a.mask;
+      m.max_imfs = a.mask.size();
+      m.phases = a.mask_phases;
+      try {
+        m.validate();
+      } catch (const std::invalid_argument& e) {
+        throw sift::cli::InputError(fmt::format("--mask: {}", e.what()));
+      }
+      run_one(a, g, label + "+mask", opts, records, m);
+    }
+  }
   sift::cli::write_bench_records(a.out, records);
 }
 
@@ -128,6 +149,11 @@ void setup(CLI::App& bench, sift::cli::Globals& g) {
                   "Time these presets' own settings instead of 10 fixed siftings "
                   "(default,rilling,pyemd,libeemd,emd,matlab)")
       ->delimiter(',');
+  cmd->add_option("--mask", a->mask,
+                  "Also time each setting with these masks, in cycles per sample (0 .. 0.5), one "
+                  "IMF each, e.g. 0.2,0.1")
+      ->delimiter(',');
+  cmd->add_option("--mask-phases", a->mask_phases, "Phases of each mask")->check(CLI::Range(1, 64));
   sift::cli::add_bench_output_options(cmd, a->out);
   cmd->callback([a, &g] { run(*a, g); });
 }

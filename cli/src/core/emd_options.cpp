@@ -105,7 +105,7 @@ void add_emd_options(CLI::App* cmd, EmdArgs& a, const std::string& method_flag) 
   cmd->add_option("--spline", a.spline, "Envelope spline: not-a-knot | natural | pchip | akima");
   cmd->add_option("--boundary", a.boundary, "mirror | linear | none | antisymmetric");
   cmd->add_option("--mask", a.mask,
-                  "Masking signals, one per IMF (method emd): 'zc' (automatic, the emd package's "
+                  "Masking signals, one per IMF (every method): 'zc' (automatic, the emd package's "
                   "mask_sift), frequencies in Hz highest first (64,32), or engine orders that "
                   "the masks follow along the shaft speed (orders:4,2, with --rpm-column)");
   cmd->add_option("--mask-phases", a.mask_phases, "Phases of each mask, averaged")
@@ -295,10 +295,6 @@ hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const 
                                 {"ceemdan", Kind::ceemdan},
                                 {"iceemdan", Kind::iceemdan}});
   const hht::EmdOptions eo = emd_options(a);
-  if (!a.mask.empty() && kind != Kind::emd) {
-    throw InputError(
-        fmt::format("--mask works with --method emd (not {}) in this version", a.method));
-  }
   if (wants_rpm(a) && rpm.size() != x.size()) {
     throw InputError(fmt::format("--mask {}: the shaft speed has {} values for {} samples", a.mask,
                                  rpm.size(), x.size()));
@@ -315,12 +311,14 @@ hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const 
   for (std::size_t m = x.size(); m > 3; m >>= 1) ++stages;
   const std::size_t total = kind == Kind::eemd ? a.ensemble : a.ensemble * stages;
   Progress bar(a.method, total, Progress::wanted(g.quiet));
-  hht::EnsembleOptions o{.emd = eo,
-                         .ensemble_size = a.ensemble,
-                         .noise_strength = a.noise,
-                         .seed = a.seed,
-                         .threads = a.threads,
-                         .progress = [&bar](std::size_t done, std::size_t) { bar.update(done); }};
+  hht::EnsembleOptions o{
+      .emd = eo,
+      .ensemble_size = a.ensemble,
+      .noise_strength = a.noise,
+      .seed = a.seed,
+      .threads = a.threads,
+      .progress = [&bar](std::size_t done, std::size_t) { bar.update(done); },
+      .mask = a.mask.empty() ? std::nullopt : std::optional(mask_options(a, fs, rpm))};
   hht::Decomposition d = kind == Kind::eemd      ? hht::eemd(x, o)
                          : kind == Kind::ceemdan ? hht::ceemdan(x, o)
                                                  : hht::iceemdan(x, o);
