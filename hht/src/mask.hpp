@@ -38,8 +38,7 @@ struct MaskedImf {
 /// The fixed masks' frequencies for x: mask.frequencies, or with none given the emd package's
 /// zero-crossing rule on the unmasked first IMF of x. Empty for order masks.
 [[nodiscard]] std::vector<double> mask_frequencies(const double* x, Workspace& ws,
-                                                   const EmdOptions& opts,
-                                                   const MaskOptions& mask);
+                                                   const EmdOptions& opts, const MaskOptions& mask);
 
 /// How many masked IMFs the options ask for (given the resolved frequencies).
 [[nodiscard]] std::size_t mask_count(const MaskOptions& mask,

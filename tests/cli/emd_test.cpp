@@ -95,6 +95,19 @@ TEST(SiftEmd, OptionsReachTheLibrary) {
   EXPECT_EQ(nlohmann::json::parse(js2)["imfs"][0]["stop"], "rilling");
 }
 
+// Normalised inner product of the first IMF column with the fast tone of write_input, away
+// from the ends.
+double fast_tone_match(const Csv& c) {
+  double dot = 0.0, nn = 0.0, tt = 0.0;
+  for (std::size_t i = 100; i + 100 < c.rows.size(); ++i) {
+    const double fast = std::sin(2.0 * M_PI * static_cast<double>(i) / 16.0);
+    dot += c.rows[i][1] * fast;
+    nn += c.rows[i][1] * c.rows[i][1];
+    tt += fast * fast;
+  }
+  return dot / std::sqrt(nn * tt);
+}
+
 TEST(SiftEmd, MasksAndDiagnostics) {
   // Masks in Hz above each of the two tones (1000/16 and 1000/64 Hz) give one IMF per tone;
   // the summary carries the leak, both orthogonality indices (named) and the non-IMF count.
@@ -106,14 +119,7 @@ TEST(SiftEmd, MasksAndDiagnostics) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Csv c = read_csv(dir / "m.csv");
   ASSERT_EQ(c.header.size(), 4U);  // time, two IMFs, residue
-  double dot = 0.0, nn = 0.0, tt = 0.0;
-  for (std::size_t i = 100; i + 100 < c.rows.size(); ++i) {
-    const double fast = std::sin(2.0 * M_PI * static_cast<double>(i) / 16.0);
-    dot += c.rows[i][1] * fast;
-    nn += c.rows[i][1] * c.rows[i][1];
-    tt += fast * fast;
-  }
-  EXPECT_GT(dot / std::sqrt(nn * tt), 0.98);
+  EXPECT_GT(fast_tone_match(c), 0.98);
   std::ifstream js(sum);
   const auto j = nlohmann::json::parse(js);
   EXPECT_EQ(j["imf_count"], 2);
@@ -128,14 +134,7 @@ TEST(SiftEmd, MasksAndDiagnostics) {
   ASSERT_EQ(e.exit_code, 0) << e.err;
   const Csv ec = read_csv(dir / "e.csv");
   ASSERT_EQ(ec.header.size(), 4U);
-  double edot = 0.0, enn = 0.0, ett = 0.0;
-  for (std::size_t i = 100; i + 100 < ec.rows.size(); ++i) {
-    const double fast = std::sin(2.0 * M_PI * static_cast<double>(i) / 16.0);
-    edot += ec.rows[i][1] * fast;
-    enn += ec.rows[i][1] * ec.rows[i][1];
-    ett += fast * fast;
-  }
-  EXPECT_GT(edot / std::sqrt(enn * ett), 0.95);
+  EXPECT_GT(fast_tone_match(ec), 0.95);
 }
 
 TEST(SiftEmd, BadOptionsExitWithTwo) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "csv.hpp"
+#include "emd_signals.hpp"
 #include "npy.hpp"
 #include "run_sift.hpp"
 
@@ -29,22 +30,9 @@ using sift::test::source_path;
 using sift::test::TempDir;
 using testing::HasSubstr;
 
+// Correlation over the middle 90 % (the ends carry the boundary's transients).
 double corr(const std::vector<double>& a, const std::vector<double>& b) {
-  const std::size_t from = a.size() / 20, to = a.size() - a.size() / 20;
-  double ma = 0.0, mb = 0.0;
-  for (std::size_t i = from; i < to; ++i) {
-    ma += a[i];
-    mb += b[i];
-  }
-  ma /= static_cast<double>(to - from);
-  mb /= static_cast<double>(to - from);
-  double ab = 0.0, aa = 0.0, bb = 0.0;
-  for (std::size_t i = from; i < to; ++i) {
-    ab += (a[i] - ma) * (b[i] - mb);
-    aa += (a[i] - ma) * (a[i] - ma);
-    bb += (b[i] - mb) * (b[i] - mb);
-  }
-  return ab / std::sqrt(aa * bb);
+  return sift::test::correlation(a, b, a.size() / 20, a.size() - a.size() / 20);
 }
 
 std::vector<double> col(const sift::test::NpyArray& a, std::size_t c) {
