@@ -2,11 +2,13 @@
 // `sift marginal IN`: the marginal Hilbert spectrum of one channel, freq_hz,<value> per bin
 // (time mean: for energy, the bins sum to the mean instantaneous energy), to -o or stdout.
 // --energy FILE also writes the instantaneous energy against time (time_s,energy), and the
-// energy inside --band LO:HI as a third column.
+// energy inside --band LO:HI as a third column. --peaks K: instead of the spectrum, its K largest
+// local maxima, rank,freq_hz,<value>,share (core/tracks.hpp, marginal_peaks).
 #include <fmt/core.h>
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "core/emd_options.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
+#include "core/tracks.hpp"
 #include "io/writers.hpp"
 
 namespace {
@@ -26,10 +29,31 @@ struct Args {
   sift::cli::SpectrumArgs spectrum;
   std::string band;
   std::string energy;
+  std::optional<long long> peaks;
   std::string output;
 };
 
+constexpr long long kMaxPeaks = 1000;
+
+// --peaks: rank,freq_hz,<value>,share, one row per maximum, largest first.
+sift::cli::Table peak_table(const hht::MarginalSpectrum& m, const hht::FrequencyGrid& grid,
+                            std::size_t count, const std::string& value_name) {
+  sift::cli::Table t{{"rank", "freq_hz", value_name, "share"}, {{}, {}, {}, {}}};
+  const auto peaks = sift::cli::marginal_peaks(m, grid, count);
+  for (std::size_t k = 0; k < peaks.size(); ++k) {
+    t.columns[0].push_back(static_cast<double>(k + 1));
+    t.columns[1].push_back(peaks[k].freq);
+    t.columns[2].push_back(peaks[k].value);
+    t.columns[3].push_back(peaks[k].share);
+  }
+  return t;
+}
+
 void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
+  if (a.peaks && (*a.peaks < 1 || *a.peaks > kMaxPeaks)) {
+    throw sift::cli::InputError(
+        fmt::format("--peaks {}: give a number of peaks in [1, {}]", *a.peaks, kMaxPeaks));
+  }
   if (!a.output.empty()) sift::cli::check_writable(a.output);
   if (!a.energy.empty()) sift::cli::check_writable(a.energy);
   if (!a.energy.empty() && a.spectrum.value != "energy") {
@@ -42,7 +66,19 @@ void run(const CLI::App* cmd, const Args& a, const sift::cli::Globals& g) {
   const auto m = hht::marginal_spectrum(r.spectrum);
   const sift::cli::Provenance prov = sift::cli::provenance(cmd, g);
   const std::string value_name = a.spectrum.value;
-  if (a.output.empty()) {
+  if (a.peaks) {
+    const sift::cli::Table t =
+        peak_table(m, r.spectrum.grid, static_cast<std::size_t>(*a.peaks), value_name);
+    if (a.output.empty()) {
+      fmt::print("rank,freq_hz,{},share\n", value_name);
+      for (std::size_t k = 0; k < t.rows(); ++k) {
+        fmt::print("{},{:.17g},{:.17g},{:.17g}\n", k + 1, t.columns[1][k], t.columns[2][k],
+                   t.columns[3][k]);
+      }
+    } else {
+      sift::cli::write_table(a.output, t, prov);
+    }
+  } else if (a.output.empty()) {
     fmt::print("freq_hz,{}\n", value_name);
     for (std::size_t b = 0; b < m.freqs.size(); ++b) {
       fmt::print("{:.17g},{:.17g}\n", m.freqs[b], m.values[b]);
@@ -73,6 +109,11 @@ void setup(CLI::App& app, sift::cli::Globals& g) {
   cmd->add_option("--energy", a->energy,
                   "Also write time_s,energy[,band_energy] per time step to FILE");
   cmd->add_option("--band", a->band, "LO:HI in Hz for the band_energy column of --energy");
+  cmd->add_option("--peaks", a->peaks,
+                  "Write the K largest local maxima instead, K in [1, 1000]: "
+                  "rank,freq_hz,<value>,share; freq_hz refined by parabolic interpolation over "
+                  "the bin and its two neighbours, share = the bin's value over the sum of all "
+                  "bins; fewer rows when there are fewer maxima");
   cmd->add_option("-o,--output", a->output, "marginal.csv | marginal.npy (default: stdout)");
   cmd->callback([cmd, a, &g] { run(cmd, *a, g); });
 }
