@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -17,6 +18,9 @@
 #include "common.hpp"
 #include "numpy_sum.hpp"
 #include "sift.hpp"
+#include "sift/fft/peaks.hpp"
+#include "sift/fft/plan.hpp"
+#include "sift/fft/window.hpp"
 #include "sift/hht/emd.hpp"
 
 namespace sift::hht {
@@ -53,16 +57,22 @@ std::size_t sign_changes(const double* x, std::size_t n) noexcept {
 // least 8 samples; the whole signal where the shaft stands still). A sweep's responses swell and
 // fade through resonances: a mask that follows them keeps the same ratio to the signal
 // everywhere, where one constant amplitude is too weak at a resonance and too strong between.
+// `freq` is a fixed mask's frequency in cycles per sample (unused by order masks).
 void local_amplitude(const double* r, std::size_t n, const MaskOptions& mask, std::size_t k,
-                     std::vector<double>& out) {
+                     double freq, std::vector<double>& out) {
   std::vector<double> cum(n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) cum[i + 1] = cum[i] + r[i] * r[i];
   out.resize(n);
+  const bool tracked = !mask.orders.empty();
   const double* phi = mask.shaft_angle.data();
-  const double order = mask.orders[k];
+  const double order = tracked ? mask.orders[k] : 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 < n ? i + 1 : i;
-    const double step = b > a ? order * std::abs(phi[b] - phi[a]) / static_cast<double>(b - a) : 0;
+    // The mask's phase step at sample i, radians per sample.
+    double step = 2.0 * std::numbers::pi * freq;
+    if (tracked) {
+      const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 < n ? i + 1 : i;
+      step = b > a ? order * std::abs(phi[b] - phi[a]) / static_cast<double>(b - a) : 0.0;
+    }
     double len = step > 0.0 ? 2.0 * 2.0 * std::numbers::pi / step : static_cast<double>(n);
     len = std::clamp(len, 8.0, static_cast<double>(n));
     const auto half = static_cast<std::size_t>(len / 2.0);
@@ -121,16 +131,29 @@ MaskedImf masked_imf(const double* in, double* out, Workspace& ws, const EmdOpti
                      MaskScratch& s) {
   const std::size_t n = ws.n;
   const bool tracked = !mask.orders.empty();
+  const bool adaptive = tracked || mask.adaptive;
   // np.linspace(0, 2 pi, P + 1)[:P]: i * step + 0.
   const double phase_step = 2.0 * std::numbers::pi / static_cast<double>(mask.phases);
   const double zf = tracked ? 0.0 : freq * 2.0 * std::numbers::pi;
   const double order = tracked ? mask.orders[k] : 0.0;
+  // The adaptive rule tightens Rilling's thresholds five times: the envelopes' amplitude
+  // includes the mask's (about the signal's own size), so |mean| / amplitude falls below the
+  // plain thresholds long before the mean of what is under the mask is small (measured on two
+  // tones at ratios 0.7 and 0.8: correlations 0.90-0.98 with the plain thresholds, >= 0.99
+  // with these; docs/conventions-emd.md).
+  EmdOptions tight = opts;
+  if (adaptive && opts.sifting.rule == StopRule::rilling) {
+    tight.sifting.theta1 /= 5.0;
+    tight.sifting.theta2 /= 5.0;
+    tight.sifting.alpha /= 5.0;
+  }
+  const EmdOptions& so = adaptive ? tight : opts;
   MaskedImf res;
   res.stats.converged = true;
   // One extraction from `src` into out; order masks repeat it on their own IMF, each time
   // giving back to the residue what the mask rejects.
   const auto extract = [&](const double* src) {
-    if (tracked) local_amplitude(src, n, mask, k, s.amp_track);
+    if (adaptive) local_amplitude(src, n, mask, k, freq, s.amp_track);
     for (std::size_t p = 0; p < mask.phases; ++p) {
       const double phi = static_cast<double>(p) * phase_step;
       double* m = s.work.data();
@@ -138,12 +161,18 @@ MaskedImf masked_imf(const double* in, double* out, Workspace& ws, const EmdOpti
         const double* angle = mask.shaft_angle.data();
         const double* a = s.amp_track.data();
         for (std::size_t i = 0; i < n; ++i) m[i] = a[i] * std::cos(order * angle[i] + phi);
+      } else if (adaptive) {
+        const double* a = s.amp_track.data();
+        for (std::size_t i = 0; i < n; ++i) {
+          m[i] = a[i] * std::cos(zf * static_cast<double>(i) + phi);
+        }
       } else {
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t i = 0; i < n; ++i) {
           m[i] = amp * std::cos(zf * static_cast<double>(i) + phi);
+        }
       }
       for (std::size_t i = 0; i < n; ++i) s.acc[i] = src[i] + m[i];
-      const SiftResult r = sift_imf(s.acc.data(), s.sifted.data(), ws, opts);
+      const SiftResult r = sift_imf(s.acc.data(), s.sifted.data(), ws, so);
       if (!r.extracted) std::copy(s.acc.begin(), s.acc.end(), s.sifted.begin());
       res.go_on |= r.extracted && r.stats.stop != SiftStop::few_extrema;
       double* col = s.phase_imfs.data() + p * n;
@@ -160,16 +189,89 @@ MaskedImf masked_imf(const double* in, double* out, Workspace& ws, const EmdOpti
     }
   };
   extract(in);
-  for (std::size_t r = 0; tracked && r < mask.refinements; ++r) {
+  for (std::size_t r = 0; adaptive && r < mask.refinements; ++r) {
     std::copy(out, out + n, s.source.begin());
     extract(s.source.data());
   }
   return res;
 }
 
+namespace {
+
+// The automatic rule's starting masks: the strongest peaks of x's Hann-windowed periodogram
+// (interpolated), those at least 1/10 of the largest in amplitude (-20 dB) and as prominent,
+// highest frequency first, at most max_masks.
+std::vector<double> spectral_peaks(const double* x, std::size_t n, std::size_t max_masks) {
+  const std::vector<double> w = fft::make_window({}, n);
+  std::vector<double> xw(n);
+  for (std::size_t i = 0; i < n; ++i) xw[i] = x[i] * w[i];
+  const fft::RealPlan plan(n);
+  std::vector<std::complex<double>> spec(plan.spectrum_size());
+  plan.forward(xw, spec);
+  std::vector<double> mag(spec.size()), freqs(spec.size());
+  double top = 0.0;
+  for (std::size_t b = 0; b < spec.size(); ++b) {
+    mag[b] = std::abs(spec[b]);
+    freqs[b] = static_cast<double>(b) / static_cast<double>(n);
+    if (b > 0) top = std::max(top, mag[b]);
+  }
+  fft::PeakOptions po;
+  po.band.fmin = 1.5 / static_cast<double>(n);  // above the DC bin
+  po.max_peaks = max_masks;
+  po.min_prominence = 0.1 * top;
+  std::vector<double> out;
+  for (const fft::Peak& p : fft::find_peaks(mag, freqs, po)) {
+    if (p.amplitude >= 0.1 * top && p.frequency > 0.0 && p.frequency < 0.5) {
+      out.push_back(p.frequency);
+    }
+  }
+  std::sort(out.rbegin(), out.rend());
+  return out;
+}
+
+// The mean frequency of an IMF, cycles per sample: its zero crossings over 2 n.
+double mean_frequency(const double* c, std::size_t n) noexcept {
+  std::size_t z = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    z += static_cast<std::size_t>((c[i - 1] < 0.0) != (c[i] < 0.0));
+  return static_cast<double>(z) / (2.0 * static_cast<double>(n));
+}
+
+}  // namespace
+
+std::vector<double> auto_mask_frequencies(const double* x, Workspace& ws, const EmdOptions& opts,
+                                          const MaskOptions& mask) {
+  const std::size_t n = ws.n;
+  std::vector<double> f = spectral_peaks(x, n, mask.max_imfs);
+  if (f.empty()) return f;
+  // Iterated masking (after Fosso & Molinas 2018): decompose with the masks, move each mask to
+  // its IMF's own mean frequency, until no mask moves by more than 0.1 % (or 10 rounds).
+  MaskOptions m = mask;
+  m.automatic = false;
+  for (int round = 0; round < 10; ++round) {
+    m.frequencies = f;
+    m.max_imfs = f.size();
+    const Decomposition d = mask_emd(std::span<const double>(x, n), opts, m);
+    double moved = 0.0;
+    std::vector<double> g = f;
+    for (std::size_t k = 0; k < d.size() && k < f.size(); ++k) {
+      const double fk = mean_frequency(d.imfs.col(static_cast<Eigen::Index>(k)).data(), n);
+      if (fk > 0.0 && fk < 0.5) {
+        moved = std::max(moved, std::abs(fk - f[k]) / f[k]);
+        g[k] = fk;
+      }
+    }
+    f = g;
+    if (moved < 1e-3) break;
+  }
+  (void)ws;
+  return f;
+}
+
 std::vector<double> mask_frequencies(const double* x, Workspace& ws, const EmdOptions& opts,
                                      const MaskOptions& mask) {
   if (!mask.orders.empty()) return {};
+  if (mask.automatic) return auto_mask_frequencies(x, ws, opts, mask);
   if (!mask.frequencies.empty()) return mask.frequencies;
   const std::size_t n = ws.n;
   std::vector<double> first(n), freqs;

@@ -128,9 +128,12 @@ TEST(SiftEmd, MasksAndDiagnostics) {
   EXPECT_THAT(j["orthogonality_emdm_definition"].get<std::string>(), HasSubstr("emd.m"));
   EXPECT_TRUE(j.contains("non_imfs"));
   EXPECT_TRUE(j["imfs"][0].contains("is_imf"));
-  // The ensembles take masks too: EEMD's members are masked EMDs with the same masks.
-  const auto e = run_sift({"emd", in, "--fs", "1000", "--method", "eemd", "--ensemble", "8",
-                           "--noise", "0.02", "--mask", "100,25", "-o", dir / "e.csv", "--quiet"});
+  // The ensembles take masks too: EEMD's members are masked EMDs with the same masks. Sift's
+  // adaptive rule (the default outside --preset emd) puts each mask on its component's
+  // frequency (62.5 and 15.625 Hz), where the emd package's rule wants them above it.
+  const auto e =
+      run_sift({"emd", in, "--fs", "1000", "--method", "eemd", "--ensemble", "8", "--noise", "0.02",
+                "--mask", "62.5,15.625", "-o", dir / "e.csv", "--quiet"});
   ASSERT_EQ(e.exit_code, 0) << e.err;
   const Csv ec = read_csv(dir / "e.csv");
   ASSERT_EQ(ec.header.size(), 4U);

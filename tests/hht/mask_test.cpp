@@ -138,3 +138,68 @@ TEST(OrderMasks, RefusesAMaskAboveNyquistAndAMismatchedAngle) {
 }
 
 }  // namespace
+
+namespace {
+
+// Two tones at frequency ratio r = f2 / f1 (f1 = 0.05 cycles per sample) and amplitude ratio a,
+// which plain EMD cannot separate (Rilling & Flandrin 2008: ratios above about 0.6).
+struct Tones {
+  std::vector<double> x, fast, slow;
+};
+Tones tones(double r, double a) {
+  Tones t;
+  for (std::size_t i = 0; i < kN; ++i) {
+    const double s = static_cast<double>(i);
+    t.fast.push_back(std::cos(2.0 * std::numbers::pi * 0.05 * s));
+    t.slow.push_back(a * std::cos(2.0 * std::numbers::pi * 0.05 * r * s + 0.4));
+    t.x.push_back(t.fast.back() + t.slow.back());
+  }
+  return t;
+}
+
+TEST(AdaptiveMasks, SeparateTonesAtRatiosPointSevenAndPointEight) {
+  // Known masks at the tones' frequencies (Sift's adaptive rule) and the automatic rule: each
+  // IMF correlates >= 0.98 with its tone, where plain EMD's first IMF does not.
+  std::size_t known_ok = 0, auto_ok = 0;
+  for (double r : {0.7, 0.8}) {
+    for (double a : {0.5, 1.0, 2.0}) {
+      const Tones t = tones(r, a);
+      EXPECT_LT(mid_corr(column(emd(t.x), 0), t.fast), 0.98) << r << " " << a;
+      MaskOptions m;
+      m.adaptive = true;
+      m.frequencies = {0.05, 0.05 * r};
+      m.max_imfs = 2;
+      const Decomposition d = mask_emd(t.x, EmdOptions{}, m);
+      ASSERT_GE(d.size(), 2U);
+      const bool known =
+          mid_corr(column(d, 0), t.fast) >= 0.98 && mid_corr(column(d, 1), t.slow) >= 0.98;
+      EXPECT_TRUE(known) << "known masks, ratio " << r << ", amplitude " << a;
+      known_ok += known ? 1 : 0;
+      MaskOptions au;
+      au.adaptive = true;
+      au.automatic = true;
+      const Decomposition e = mask_emd(t.x, EmdOptions{}, au);
+      ASSERT_GE(e.size(), 2U);
+      const bool automatic =
+          mid_corr(column(e, 0), t.fast) >= 0.98 && mid_corr(column(e, 1), t.slow) >= 0.98;
+      EXPECT_TRUE(automatic) << "--mask auto, ratio " << r << ", amplitude " << a;
+      auto_ok += automatic ? 1 : 0;
+    }
+  }
+  EXPECT_GE(auto_ok, known_ok);
+}
+
+TEST(AdaptiveMasks, TheEmdPackagesRuleStaysWhatItWas) {
+  // adaptive off is emd 0.4's mask_sift (tested against its outputs in ReferenceMaskSift); on,
+  // the masks differ: the two must not coincide.
+  const Tones t = tones(0.7, 1.0);
+  MaskOptions m;
+  m.frequencies = {0.05, 0.035};
+  m.max_imfs = 2;
+  const Decomposition plain = mask_emd(t.x, EmdOptions{}, m);
+  m.adaptive = true;
+  const Decomposition adaptive = mask_emd(t.x, EmdOptions{}, m);
+  EXPECT_NE(plain.imfs, adaptive.imfs);
+}
+
+}  // namespace

@@ -105,14 +105,24 @@ void add_emd_options(CLI::App* cmd, EmdArgs& a, const std::string& method_flag) 
   cmd->add_option("--spline", a.spline, "Envelope spline: not-a-knot | natural | pchip | akima");
   cmd->add_option("--boundary", a.boundary, "mirror | linear | none | antisymmetric");
   cmd->add_option("--mask", a.mask,
-                  "Masking signals, one per IMF (every method): 'zc' (automatic, the emd package's "
-                  "mask_sift), frequencies in Hz highest first (64,32), or engine orders that "
+                  "Masking signals, one per IMF (every method): 'auto' (Sift's: spectral peaks, "
+                  "iterated to the IMFs' mean frequencies), 'zc' (the emd package's mask_sift), "
+                  "frequencies in Hz highest first, on the components (64,32; with "
+                  "--mask-rule emd above them), or engine orders that "
                   "the masks follow along the shaft speed (orders:4,2, with --rpm-column)");
   cmd->add_option("--mask-phases", a.mask_phases, "Phases of each mask, averaged")
       ->check(CLI::Range(1, 64));
   cmd->add_option("--mask-amplitude", a.mask_amplitude,
                   "Mask amplitude over std(x) for IMF 1, over std(IMF k-1) after it")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--mask-rule", a.mask_rule,
+                  "adaptive (masks follow the signal's local RMS, refined; order masks always) or "
+                  "emd (the emd package's: std of the previous IMF, no refinement); default: emd "
+                  "with --preset emd, adaptive otherwise")
+      ->check(CLI::IsMember({"adaptive", "emd"}));
+  cmd->add_option("--mask-refinements", a.mask_refinements,
+                  "Adaptive masks: repeat each masked extraction on its own IMF this often")
+      ->check(CLI::Range(0, 16));
   cmd->add_option("--rpm-column", a.rpm_column,
                   "Shaft speed in rpm, a column of IN (or of --rpm-file): what --mask orders:... "
                   "follows");
@@ -200,7 +210,13 @@ hht::MaskOptions mask_options(const EmdArgs& a, double fs, std::span<const doubl
   hht::MaskOptions m;
   m.amplitude = a.mask_amplitude;
   m.phases = a.mask_phases;
+  m.refinements = a.mask_refinements;
+  m.adaptive = a.mask_rule.empty() ? a.preset != "emd" : a.mask_rule == "adaptive";
   if (a.mask == "zc") return m;
+  if (a.mask == "auto") {
+    m.automatic = true;
+    return m;
+  }
   const std::string_view spec(a.mask);
   if (spec.starts_with(kOrders)) {
     m.orders = mask_numbers(a.mask, spec.substr(kOrders.size()), "an engine order above 0");

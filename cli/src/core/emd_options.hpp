@@ -36,6 +36,8 @@ struct EmdArgs {
                          ///< "orders:O1,O2,...": masks that follow engine orders (needs rpm)
   std::size_t mask_phases = 4;
   double mask_amplitude = 1.0;
+  std::size_t mask_refinements = 2;
+  std::string mask_rule;   ///< emd | adaptive; empty: emd with --preset emd, adaptive otherwise
   std::string rpm_column;  ///< shaft speed column (of IN, or of rpm_file) for order masks
   std::string rpm_file;    ///< another file holding the rpm column (same samples as IN)
   std::size_t ensemble = 100;

@@ -137,14 +137,23 @@ struct MaskOptions {
   /// shaft at rest gives a constant mask there, and an order that is absent a small IMF.
   std::vector<double> orders;
   std::vector<double> shaft_angle;
-  /// Order masks only: the masked extraction is repeated this many times on its own IMF, each
-  /// time returning to the residue what the mask rejects (a strong neighbouring order leaks
-  /// into the first extraction; the second sees it much weaker). [0, 16].
-  std::size_t refinements = 2;
+  /// Sift's mask rule instead of the emd package's (order masks always use it): each mask's
+  /// amplitude follows the signal, a_k(i) = amplitude * sqrt(2) * the RMS of what is sifted
+  /// over two periods of the mask around sample i, and the masked extraction is repeated
+  /// `refinements` times on its own IMF, each time returning to the residue what the mask
+  /// rejects (a strong neighbour leaks into the first extraction; the next sees it much
+  /// weaker). Off: emd 0.4's mask_sift exactly.
+  bool adaptive = false;
+  /// Sift's automatic masks (`frequencies` ignored): start at the strongest peaks of the
+  /// signal's Hann periodogram (at least -20 dB of the largest and as prominent, at most
+  /// max_imfs, highest first), then move each mask to its IMF's mean frequency (zero crossings
+  /// over 2n) and decompose again, until no mask moves by 0.1 % (at most 10 rounds): an
+  /// iterated masking EMD after Fosso & Molinas (2018).
+  bool automatic = false;
+  std::size_t refinements = 2;  ///< [0, 16], with the adaptive rule
   /// (0, inf): a_k = amplitude * std(x) for IMF 1, amplitude * std(IMF k - 1) after it (the
-  /// emd package's mask_amp_mode 'ratio_imf'). Order masks instead follow the signal:
-  /// a_k(i) = amplitude * sqrt(2) * the RMS of what is sifted over two periods of the order
-  /// around sample i.
+  /// emd package's mask_amp_mode 'ratio_imf'); with `adaptive` (and for order masks), the
+  /// factor on the local RMS instead.
   double amplitude = 1.0;
   std::size_t phases = 4;    ///< [1, 64]
   double step = 2.0;         ///< (1, inf): ratio of successive automatic mask frequencies
