@@ -85,13 +85,32 @@ TEST_F(StudyQuick, ShiftStftTrackSitsOnOrderTwo) {
   const double f2 = 2.0 * kRpm / 60.0;
   EXPECT_NEAR(stage("shift")["order2_hz"].get<double>(), f2, 1e-9);
   const auto& m = stage("shift")["shift_2_3"];
-  ASSERT_EQ(m.size(), 4U);
+  ASSERT_EQ(m.size(), 5U);  // STFT, EMD, EEMD, ICEEMDAN, order-masked EMD
   EXPECT_NEAR(m[0]["track_mode_hz"].get<double>(), f2, 1.0);
   // ... and its marginal spectrum peaks at orders 2 and 4.
   const auto& peaks = m[0]["marginal_peaks_hz"];
   ASSERT_EQ(peaks.size(), 2U);
   EXPECT_NEAR(peaks[0].get<double>(), f2, 1.0);
   EXPECT_NEAR(peaks[1].get<double>(), 2.0 * f2, 1.0);
+  // The order-masked HHT sits on order 2 too (plain EMD's track sits near 37 Hz), and its
+  // order-2 IMF follows the order line (median IF within 2 %; the quick run's 1.5 s window is
+  // half shift transient).
+  EXPECT_NEAR(m[4]["track_mode_hz"].get<double>(), f2, 1.0);
+  EXPECT_GT(std::abs(m[1]["track_mode_hz"].get<double>() - f2), 3.0);
+  const auto& dev = m[4]["imf_if_median_deviation_from_order"];
+  ASSERT_EQ(dev.size(), 2U);
+  EXPECT_LT(dev[1].get<double>(), 0.02);
+}
+
+TEST_F(StudyQuick, OrderMaskedSweepsFollowBothOrderLines) {
+  const auto& s = stage("sweep")["order_masked_sweeps"];
+  ASSERT_EQ(s.size(), 6U);
+  for (const auto& g : s) {
+    const auto& dev = g["imf_if_median_deviation_from_order"];
+    ASSERT_EQ(dev.size(), 2U);
+    EXPECT_LT(dev[0].get<double>(), 0.01) << "gear " << g["gear"];  // order 4
+    EXPECT_LT(dev[1].get<double>(), 0.01) << "gear " << g["gear"];  // order 2
+  }
 }
 
 TEST_F(StudyQuick, PhysicalBandsIgnoreTheGearAndLiteralBandsClimb) {

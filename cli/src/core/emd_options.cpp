@@ -21,20 +21,14 @@ namespace {
 // Comma-separated numbers of a --stop value; InputError naming the whole spec otherwise.
 std::vector<double> numbers_of(const std::string& list, const std::string& spec) {
   std::vector<double> out;
-  std::string_view rest(list);
-  while (true) {
-    const auto comma = rest.find(',');
-    const std::string_view item = rest.substr(0, comma);
-    double v = 0.0;
-    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
-    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() ||
-        !std::isfinite(v)) {
-      throw InputError(fmt::format("--stop '{}': '{}' is not a number", spec, item));
-    }
-    out.push_back(v);
-    if (comma == std::string_view::npos) return out;
-    rest.remove_prefix(comma + 1);
+  for (const ListedNumber& v : parse_number_list(
+           list, [](double) { return true; },
+           [&](std::string_view item) {
+             return InputError(fmt::format("--stop '{}': '{}' is not a number", spec, item));
+           })) {
+    out.push_back(v.value);
   }
+  return out;
 }
 
 void apply_stop_rule(const std::string& spec, hht::SiftingOptions& s) {
@@ -189,21 +183,17 @@ constexpr std::string_view kOrders = "orders:";
 // The positive numbers of a comma-separated list; InputError naming the --mask value otherwise.
 std::vector<double> mask_numbers(const std::string& spec, std::string_view list, const char* what) {
   std::vector<double> out;
-  while (true) {
-    const auto comma = list.find(',');
-    const std::string_view item = list.substr(0, comma);
-    double v = 0.0;
-    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
-    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !(v > 0.0) ||
-        !std::isfinite(v)) {
-      throw InputError(
-          fmt::format("--mask '{}': '{}' is not {}; write zc, F1,F2,... in Hz or orders:O1,O2,...",
-                      spec, item, what));
-    }
-    out.push_back(v);
-    if (comma == std::string_view::npos) return out;
-    list.remove_prefix(comma + 1);
+  for (const ListedNumber& v : parse_number_list(
+           list, [](double x) { return x > 0.0; },
+           [&](std::string_view item) {
+             return InputError(
+                 fmt::format("--mask '{}': '{}' is not {}; write auto, zc, F1,F2,... in Hz or "
+                             "orders:O1,O2,...",
+                             spec, item, what));
+           })) {
+    out.push_back(v.value);
   }
+  return out;
 }
 
 hht::MaskOptions mask_options(const EmdArgs& a, double fs, std::span<const double> rpm) {

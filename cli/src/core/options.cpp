@@ -77,4 +77,23 @@ Band parse_band(const std::string& text, const std::string& option) {
   return b;
 }
 
+std::vector<ListedNumber> parse_number_list(
+    std::string_view list, const std::function<bool(double)>& ok,
+    const std::function<InputError(std::string_view item)>& bad) {
+  std::vector<ListedNumber> out;
+  while (true) {
+    const auto comma = list.find(',');
+    const std::string_view item = list.substr(0, comma);
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() ||
+        !std::isfinite(v) || !ok(v)) {
+      throw bad(item);
+    }
+    out.push_back({item, v});
+    if (comma == std::string_view::npos) return out;
+    list.remove_prefix(comma + 1);
+  }
+}
+
 }  // namespace sift::cli

@@ -4,10 +4,14 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "core/command.hpp"
+#include "core/errors.hpp"
 #include "io/signal.hpp"
 #include "io/writers.hpp"
 
@@ -37,5 +41,16 @@ struct Band {
   double hi = 0.0;  ///< 0 = no upper limit
 };
 [[nodiscard]] Band parse_band(const std::string& text, const std::string& option);
+
+/// One item of a comma-separated list of numbers: its text and value.
+struct ListedNumber {
+  std::string_view text;
+  double value = 0.0;
+};
+/// The items of "a,b,c" that are finite numbers accepted by `ok`; `bad(item)` builds the
+/// InputError thrown for the first item that is empty, not a number or refused.
+[[nodiscard]] std::vector<ListedNumber> parse_number_list(
+    std::string_view list, const std::function<bool(double)>& ok,
+    const std::function<InputError(std::string_view item)>& bad);
 
 }  // namespace sift::cli

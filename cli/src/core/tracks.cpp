@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "core/errors.hpp"
+#include "core/options.hpp"
 #include "sift/fft/window.hpp"
 
 namespace sift::cli {
@@ -136,28 +137,22 @@ Ridges stft_ridges(const fft::MagnitudeSpectrogram& s, const StftRidgeOptions& o
 
 std::vector<Order> parse_orders(const std::string& text, const std::string& option) {
   std::vector<Order> out;
-  std::string_view rest(text);
-  while (true) {
-    const auto comma = rest.find(',');
-    const std::string_view item = rest.substr(0, comma);
-    double v = 0.0;
-    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
-    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !(v > 0.0) ||
-        !std::isfinite(v)) {
-      throw InputError(
-          fmt::format("{} '{}': '{}' is not an engine order above 0; write the orders as {} 2,4",
-                      option, text, item, option));
-    }
+  for (const ListedNumber& v : parse_number_list(
+           text, [](double x) { return x > 0.0; },
+           [&](std::string_view item) {
+             return InputError(fmt::format(
+                 "{} '{}': '{}' is not an engine order above 0; write the orders as {} 2,4", option,
+                 text, item, option));
+           })) {
     for (const Order& o : out) {
-      if (o.value == v) {
-        throw InputError(
-            fmt::format("{} '{}': order {} is listed twice; give each once", option, text, v));
+      if (o.value == v.value) {
+        throw InputError(fmt::format("{} '{}': order {} is listed twice; give each once", option,
+                                     text, v.value));
       }
     }
-    out.push_back({std::string(item), v});
-    if (comma == std::string_view::npos) return out;
-    rest.remove_prefix(comma + 1);
+    out.push_back({std::string(v.text), v.value});
   }
+  return out;
 }
 
 OrderCut stft_order_cut(const fft::MagnitudeSpectrogram& s, const fft::StftOptions& opts,

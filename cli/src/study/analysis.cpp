@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <string_view>
 
 #include "core/plot_output.hpp"
 #include "sift/fft/peaks.hpp"
@@ -47,12 +48,12 @@ TimeFrequency stft_analysis(std::span<const double> x, const Grid& g) {
 }
 
 TimeFrequency hht_analysis(std::span<const double> x, const Grid& g, const EmdArgs& emd,
-                           const std::string& label) {
+                           const std::string& label, std::span<const double> rpm) {
   SpectrumArgs sa;
   sa.value = "energy";
   sa.fmin = 0.0;
   sa.fmax = g.fmax;
-  const double df = g.fs / static_cast<double>(g.frame);
+  const double df = g.hht_bin_hz > 0.0 ? g.hht_bin_hz : g.fs / static_cast<double>(g.frame);
   sa.bins = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(g.fmax / df)));
   sa.decimate = g.hop;
   Channel ch;
@@ -60,7 +61,7 @@ TimeFrequency hht_analysis(std::span<const double> x, const Grid& g, const EmdAr
   ch.sample_rate = g.fs;
   ch.samples.assign(x.begin(), x.end());
   const Globals quiet{.quiet = true, .command_line = {}};
-  const HhtRun h = run_hht(ch, emd, sa, quiet);
+  const HhtRun h = run_hht(ch, emd, sa, quiet, rpm);
   TimeFrequency r;
   r.label = label;
   r.imfs = h.decomposition.size();
@@ -74,6 +75,29 @@ TimeFrequency hht_analysis(std::span<const double> x, const Grid& g, const EmdAr
   for (const double tt : t.times) r.track_t.push_back(tt + g.t0);
   r.track_f = t.freqs;
   r.marginal = hht::marginal_spectrum(h.spectrum).values;
+  const std::string_view spec(emd.mask);
+  if (spec.starts_with("orders:") && !rpm.empty()) {
+    std::vector<double> orders;
+    std::size_t at = 7;
+    while (at < spec.size()) {
+      const std::size_t comma = std::min(spec.find(',', at), spec.size());
+      orders.push_back(std::stod(std::string(spec.substr(at, comma - at))));
+      at = comma + 1;
+    }
+    const hht::Instantaneous& in = h.instantaneous;
+    for (std::size_t k = 0; k < orders.size() && k < in.imfs(); ++k) {
+      std::vector<double> dev;
+      for (std::size_t i = 0; i < in.samples(); ++i) {
+        const double fo = orders[k] * rpm[i] / 60.0;
+        if (!in.reliable(i, k) || !(fo > 0.0)) continue;
+        dev.push_back(
+            std::abs(in.frequency(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) -
+                     fo) /
+            fo);
+      }
+      r.order_deviation.push_back(percentile(dev, 50.0));
+    }
+  }
   return r;
 }
 
@@ -108,11 +132,15 @@ double percentile(std::span<const double> v, double p) {
 
 std::vector<double> strongest_peaks(std::span<const double> freqs, std::span<const double> values,
                                     double lo, double hi, std::size_t k) {
+  // Peaks that stand on their own: prominence at least half their height (a shoulder or a
+  // ragged top of a larger peak is not a second peak).
   fft::PeakOptions o;
   o.band = {lo, hi};
-  o.max_peaks = k;
+  o.max_peaks = values.size();
   std::vector<double> out;
-  for (const auto& p : fft::find_peaks(values, freqs, o)) out.push_back(p.frequency);
+  for (const auto& p : fft::find_peaks(values, freqs, o)) {
+    if (p.prominence >= 0.5 * p.amplitude && out.size() < k) out.push_back(p.frequency);
+  }
   return out;
 }
 

@@ -25,6 +25,10 @@ struct TimeFrequency {
   std::vector<double> track_t, track_f;  ///< dominant frequency per step (NaN: nothing in band)
   std::size_t imfs = 0;                  ///< HHT only
   std::vector<double> marginal;          ///< HHT: marginal spectrum on `freqs`; STFT: mean power
+  /// HHT with order masks: per IMF (one per order, in the order listed), the median over the
+  /// reliable samples of |IF - o rpm / 60| / (o rpm / 60), how closely the IMF follows its
+  /// order line.
+  std::vector<double> order_deviation;
 };
 
 struct Grid {
@@ -34,14 +38,18 @@ struct Grid {
   std::size_t hop = 128;     ///< STFT hop = Hilbert spectrum step
   double fmax = 0.0;         ///< Hz, top of both maps (<= fs/2)
   double band_lo = 0.0, band_hi = 0.0;  ///< Hz, where the dominant track looks
+  double hht_bin_hz = 0.0;  ///< the Hilbert spectrum's bin width; 0 = the STFT's, fs / frame
 };
 
 /// STFT (Hann, power) and its largest-bin track inside the band.
 [[nodiscard]] TimeFrequency stft_analysis(std::span<const double> x, const Grid& g);
 /// EMD-family decomposition, analytic-signal instantaneous frequency, Hilbert energy
 /// spectrum on the STFT's bin width and hop, and its dominant track (no continuity penalty).
+/// `rpm` (one value per sample) is the shaft speed order masks (emd.mask = "orders:...")
+/// follow; with them, order_deviation is filled.
 [[nodiscard]] TimeFrequency hht_analysis(std::span<const double> x, const Grid& g,
-                                         const EmdArgs& emd, const std::string& label);
+                                         const EmdArgs& emd, const std::string& label,
+                                         std::span<const double> rpm = {});
 
 /// A simulated channel by name (the names of sim::channels); std::logic_error if absent.
 [[nodiscard]] std::vector<double> channel(const sim::Channels& ch, const std::string& name);
@@ -51,8 +59,8 @@ struct Grid {
 [[nodiscard]] double track_mode(std::span<const double> f, double resolution = 0.5);
 /// The p-th percentile (0..100) of the finite entries; NaN if none.
 [[nodiscard]] double percentile(std::span<const double> v, double p);
-/// The `k` strongest local maxima of `values` over `freqs` inside [lo, hi], strongest first,
-/// as frequencies (Hz).
+/// The `k` strongest local maxima of `values` over `freqs` inside [lo, hi] whose prominence is
+/// at least half their height, strongest first, as frequencies (Hz).
 [[nodiscard]] std::vector<double> strongest_peaks(std::span<const double> freqs,
                                                   std::span<const double> values, double lo,
                                                   double hi, std::size_t k);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Study stage `shift`: Fig. 11 (θ̈2 − θ̈1 through the 1 -> 6 shift sequence at 100 rad/s) and
-// Fig. 12 (the Hilbert spectrum of the 2 -> 3 shift and its dominant frequencies, by plain EMD
-// and by the noise-assisted methods, with the STFT of the same signal beside them).
+// Fig. 12 (the Hilbert spectrum of the 2 -> 3 shift and its dominant frequencies, by plain EMD,
+// by the noise-assisted methods and by order-masked EMD, with the STFT of the same signal).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -96,6 +96,18 @@ void shift_stage(Context& c) {
     maps.push_back(hht_analysis(x, g, e, methods[m].label));
     c.progress(0.45 + 0.5 * static_cast<double>(m + 1) / static_cast<double>(std::size(methods)));
   }
+  // The order-masked HHT: masks that follow orders 4 and 2 along the simulated engine speed
+  // (`sift emd --mask orders:4,2 --rpm-column rpm`).
+  const std::vector<double> rpm_all = channel(ch, "rpm");
+  const std::vector<double> rpm(rpm_all.begin() + static_cast<std::ptrdiff_t>(i0),
+                                rpm_all.begin() + static_cast<std::ptrdiff_t>(i1));
+  EmdArgs masked;
+  masked.mask = "orders:4,2";
+  // The instantaneous frequency needs no STFT-sized bins: 0.25 Hz.
+  Grid fine = g;
+  fine.hht_bin_hz = 0.25;
+  maps.push_back(hht_analysis(x, fine, masked, "HHT, order-masked EMD (orders 4, 2)", rpm));
+  const TimeFrequency& om = maps.back();
 
   std::vector<std::vector<std::string>> rows;
   nlohmann::json jm = nlohmann::json::array();
@@ -109,6 +121,8 @@ void shift_stage(Context& c) {
                   {"marginal_peaks_hz", peaks},
                   {"track_p10_hz", percentile(m.track_f, 10)},
                   {"track_p90_hz", percentile(m.track_f, 90)}});
+    if (!m.order_deviation.empty())
+      jm.back()["imf_if_median_deviation_from_order"] = m.order_deviation;
     Table tr{.names = {"time_s", "freq_hz"}, .columns = {m.track_t, m.track_f}};
     c.csv("fig12_track_" + slug(m.label) + ".csv", tr);
   }
@@ -137,7 +151,7 @@ void shift_stage(Context& c) {
          .columns = 2,
          .share_x = true,
          .share_y = true},
-        1400, 900);
+        1400, 1200);
 
   auto& rep = c.report();
   rep.paragraph(fmt::format(
@@ -179,9 +193,22 @@ void shift_stage(Context& c) {
       "frequency swings between {:.1f} Hz and {:.1f} Hz and dwells near the top, where its "
       "amplitude is largest. The HHT tracks above sit at {:.1f} Hz (EMD), against the {:.1f} Hz "
       "that the two-tone formula predicts; adding noise (EEMD, ICEEMDAN) does not split the "
-      "pair. So the paper's \"32 Hz and 64 Hz\" is what the STFT shows; the HHT shows a "
+      "pair. So the paper's \"32 Hz and 64 Hz\" is what the STFT shows; the plain HHT shows a "
       "dominant frequency biased upwards from order 2 and order 4 only as a weak second peak.",
       ratio, bottom, top, track_mode(maps[1].track_f, 0.5), top));
+  const std::vector<double> mp = strongest_peaks(om.freqs, om.marginal, g.band_lo, g.band_hi, 2);
+  rep.paragraph(fmt::format(
+      "The order-masked HHT (last row and panel: masks that follow orders 4 and 2 along the "
+      "simulated engine speed, Sift's adaptive mask rule, docs/conventions-emd.md; bins of "
+      "0.25 Hz) gives one IMF per order. Its marginal spectrum peaks at {} Hz, against {:.2f} and "
+      "{:.2f} Hz for orders 2 "
+      "and 4, and the median distance of each IMF's instantaneous frequency from its order line "
+      "is {} (order 4) and {} (order 2): the HHT now reads what the STFT reads, with the time "
+      "resolution of the instantaneous frequency.",
+      freqs_text(mp), f2, f4,
+      om.order_deviation.size() > 0 ? fmt::format("{:.2f} %", 100.0 * om.order_deviation[0]) : "—",
+      om.order_deviation.size() > 1 ? fmt::format("{:.2f} %", 100.0 * om.order_deviation[1])
+                                    : "—"));
   rep.figure("fig12_shift23_hht_stft.png", "Fig. 12: STFT and Hilbert spectra of the 2 -> 3 shift");
   c.progress(1.0);
 }

@@ -27,6 +27,7 @@ struct GearRun {
   int gear = 0;
   bool literal = false;
   TimeFrequency stft, hht;
+  TimeFrequency masked;  ///< physical excitation only: the order-masked HHT (orders 4, 2)
 };
 
 /// The band a dominant track covers: its 5th to 95th percentile (robust to the few steps at
@@ -88,8 +89,14 @@ void sweep_stage(Context& c) {
       GearRun run{.gear = gear,
                   .literal = literal,
                   .stft = stft_analysis(a, g),
-                  .hht = hht_analysis(a, g, EmdArgs{}, "HHT (EMD)")};
+                  .hht = hht_analysis(a, g, EmdArgs{}, "HHT (EMD)"),
+                  .masked = {}};
       if (!literal) {
+        // The orders follow the engine angle here, so masks that follow them along the engine
+        // speed apply (the printed phase does not follow the engine speed).
+        EmdArgs masked;
+        masked.mask = "orders:4,2";
+        run.masked = hht_analysis(a, g, masked, "HHT (order-masked EMD)", channel(ch, "rpm"));
         const auto& gr = p.gear(gear);
         const std::vector<double> rpm = channel(ch, "rpm"), tt = channel(ch, "time_s");
         for (std::size_t i = 0; i < tt.size(); i += 40) {
@@ -198,10 +205,13 @@ void sweep_stage(Context& c) {
         plot::stacked(std::move(panels), "Fig. 14: dominant frequency of θ̈2 − θ̈1 per gear"), 1400,
         800);
 
-  // The 2nd gear's maps, both excitations.
+  // The 2nd gear's maps: both excitations by STFT and plain EMD, the physical one also by the
+  // order-masked HHT.
   std::vector<plot::Panel> maps;
   for (const GearRun* r : {&runs[1], &runs[static_cast<std::size_t>(gears + 1)]}) {
-    for (const TimeFrequency* m : {&r->stft, &r->hht}) {
+    std::vector<const TimeFrequency*> ms = {&r->stft, &r->hht};
+    if (!r->literal) ms.push_back(&r->masked);
+    for (const TimeFrequency* m : ms) {
       plot::Panel pm = map_panel(
           *m, fmt::format("gear 2, {}: {}", r->literal ? "paper-literal" : "physical", m->label));
       pm.y.max = 1200.0;
@@ -209,12 +219,12 @@ void sweep_stage(Context& c) {
     }
   }
   c.png("fig14_gear2_maps.png",
-        {.title = "2nd-gear sweep, θ̈2 − θ̈1: STFT and Hilbert spectrum",
+        {.title = "2nd-gear sweep, θ̈2 − θ̈1: STFT, Hilbert spectrum by EMD and by order-masked EMD",
          .panels = std::move(maps),
-         .columns = 2,
+         .columns = 3,
          .share_x = false,
          .share_y = true},
-        1400, 900);
+        1800, 900);
 
   auto& rep = c.report();
   rep.paragraph(fmt::format(
@@ -273,10 +283,33 @@ void sweep_stage(Context& c) {
                   "the physical excitation does not produce it."
                 : "The run above does not single out the HHT of the paper-literal "
                   "excitation as Table 4's origin; see the distances.");
+  // The order-masked HHT per gear: how closely each IMF follows its order line.
+  std::vector<std::vector<std::string>> orows;
+  nlohmann::json jo = nlohmann::json::array();
+  double worst = 0.0;
+  for (int gear = 1; gear <= gears; ++gear) {
+    const TimeFrequency& m = runs[static_cast<std::size_t>(gear - 1)].masked;
+    const auto pct = [&](std::size_t k) {
+      if (k >= m.order_deviation.size()) return std::string("—");
+      worst = std::max(worst, m.order_deviation[k]);
+      return fmt::format("{:.2f} %", 100.0 * m.order_deviation[k]);
+    };
+    orows.push_back({fmt::format("{}", gear), pct(0), pct(1)});
+    jo.push_back({{"gear", gear}, {"imf_if_median_deviation_from_order", m.order_deviation}});
+  }
+  c.results()["order_masked_sweeps"] = jo;
+  rep.paragraph(fmt::format(
+      "The order-masked HHT (physical excitation; masks following orders 4 and 2 along the "
+      "engine speed, `--mask orders:4,2 --rpm-column rpm`) gives two IMFs, one per order line. "
+      "The median distance of each IMF's instantaneous frequency from its order line, per gear "
+      "(at most {:.2f} %):",
+      100.0 * worst));
+  rep.table({"gear", "IMF 1 from order 4", "IMF 2 from order 2"}, orows);
   rep.figure("fig13_engine_speed.png", "Fig. 13: engine speed and ratios");
   rep.figure("fig14_dominant_tracks.png",
              "Fig. 14: dominant-frequency tracks, physical and paper-literal");
-  rep.figure("fig14_gear2_maps.png", "2nd gear: STFT and Hilbert spectra for both excitations");
+  rep.figure("fig14_gear2_maps.png",
+             "2nd gear: STFT and Hilbert spectra for both excitations, and the order-masked HHT");
 }
 
 }  // namespace sift::cli::study
