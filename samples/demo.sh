@@ -26,6 +26,8 @@ step dominant "$out/shift23.csv" --channel accel_J2-accel_J1 --method hht --band
   -o "$out/dominant_hht.csv"
 step compare "$out/shift23.csv" --channel accel_J2-accel_J1 --fmax 150 --frame 512 --hop 64 \
   --png "$out/compare.png"
+step marginal "$out/shift23.csv" --channel accel_J2-accel_J1 --mask orders:4,2 --rpm-column rpm \
+  --fmax 150 --bins 600 --peaks 2 -o "$out/marginal_peaks_orders.csv"
 
 f2=$(awk -v r="$rpm" 'BEGIN { printf "%.1f", 2 * r / 60 }')
 f4=$(awk -v r="$rpm" 'BEGIN { printf "%.1f", 4 * r / 60 }')
@@ -35,6 +37,8 @@ echo "engine orders 2 and 4 at $rpm rpm: $f2 Hz and $f4 Hz (the paper: about 32 
 echo "dominant frequency by STFT (most frequent along the track): $(mode_of_track "$out/dominant_stft.csv") Hz"
 echo "dominant frequency by HHT  (most frequent along the track): $(mode_of_track "$out/dominant_hht.csv") Hz"
 echo "time-frequency maps side by side: $out/compare.png"
-echo "(here EMD leaves orders 2 and 4, an octave apart, in one IMF, whose instantaneous frequency"
-echo " swings about the stronger; the STFT resolves both: see the two maps)"
+echo "(here plain EMD leaves orders 2 and 4, an octave apart, in one IMF, whose instantaneous"
+echo " frequency swings about the stronger; the STFT resolves both: see the two maps)"
+peaks=$(awk -F, '!/^#/ && $1 != "rank" { printf "%s%.2f", (n++ ? " and " : ""), $2 }' "$out/marginal_peaks_orders.csv")
+echo "HHT with masks that follow orders 4 and 2 along the rpm channel: marginal peaks at $peaks Hz"
 echo "the whole study of the paper (Table 2 to Fig. 23, report.md): make study, or sift study OUTDIR"
