@@ -182,6 +182,11 @@ HilbertSpectrum hilbert_spectrum(const Instantaneous& inst, const HilbertSpectru
   s.entries.reserve(steps * k);
   Accumulator acc;
   acc.last.assign(k, -1);
+  const std::vector<double> edges = opts.spread ? s.grid.edges() : std::vector<double>{};
+  const auto kept = [&](Eigen::Index row, Eigen::Index col) {
+    if ((inst.flags(row, col) & opts.exclude) != 0) return false;
+    return inst.amplitude(row, col) > 0.0;
+  };
   for (std::size_t j = 0; j < steps; ++j) {
     const std::size_t begin = j * d, count = std::min(d, n - begin);
     s.times[j] =
@@ -197,6 +202,24 @@ HilbertSpectrum hilbert_spectrum(const Instantaneous& inst, const HilbertSpectru
         if (!(v > 0.0)) continue;
         const double f = inst.frequency(row, col);
         const std::ptrdiff_t b = s.grid.bin_of(f);
+        if (opts.spread && i + 1 < n && kept(row + 1, col)) {
+          const double g = inst.frequency(row + 1, col);
+          const std::ptrdiff_t bg = s.grid.bin_of(g);
+          if (bg != b || b < 0) {
+            // The path [min(f, g), max(f, g)] over the bins it overlaps.
+            const double lo = std::min(f, g), hi = std::max(f, g);
+            const auto first = static_cast<std::size_t>(
+                std::upper_bound(edges.begin(), edges.end(), lo) - edges.begin());
+            for (std::size_t e = first == 0 ? 0 : first - 1; e + 1 < edges.size(); ++e) {
+              const double a0 = std::max(lo, edges[e]), a1 = std::min(hi, edges[e + 1]);
+              if (edges[e] >= hi) break;
+              if (!(a1 > a0)) continue;
+              acc.add(static_cast<std::uint32_t>(e), static_cast<std::uint32_t>(c), 0.5 * (a0 + a1),
+                      v * (a1 - a0) / (hi - lo));
+            }
+            continue;
+          }
+        }
         if (b < 0) continue;
         acc.add(static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c), f, v);
       }

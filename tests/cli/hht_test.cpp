@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "csv.hpp"
+#include "npy.hpp"
 #include "run_sift.hpp"
 
 namespace {
@@ -72,6 +73,31 @@ TEST(SiftHht, WritesATimeFrequencyMapInTheStftLayout) {
     for (std::size_t k = 1; k < c.rows[j].size(); ++k) sum += c.rows[j][k];
     EXPECT_NEAR(sum, 0.5, 0.01) << j;
   }
+}
+
+TEST(SiftHht, SpreadLightsEveryBinAlongAFastRidge) {
+  // The run-up's order 2 moves 0.02 Hz per sample, through 50-52 Hz; on 0.005 Hz bins one
+  // sample per bin lights one bin in four, --spread all of them.
+  sift::test::TempDir d;
+  write_signal(d / "runup.csv", 0.0, 0.0);
+  const auto lit = [&](bool spread) {
+    std::vector<std::string> args = {
+        "hht", d / "runup.csv", "--channel", "x",          "--fmin", "50", "--fmax",
+        "52",  "--bins",        "400",       "--decimate", "1",      "-o", d / "m.npy"};
+    if (spread) args.push_back("--spread");
+    const auto r = run_sift(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const auto m = sift::test::read_npy(d / "m.npy");
+    std::size_t on = 0;
+    for (std::size_t b = 1; b < m.cols; ++b) {  // column 0 is time_s
+      double sum = 0.0;
+      for (std::size_t i = 0; i < m.rows; ++i) sum += m.at(i, b);
+      on += sum > 0.0 ? 1 : 0;
+    }
+    return static_cast<double>(on) / static_cast<double>(m.cols - 1);
+  };
+  EXPECT_LT(lit(false), 0.4);
+  EXPECT_GT(lit(true), 0.99);
 }
 
 TEST(SiftHht, EngineOrderViewFromAnRpmColumn) {

@@ -342,3 +342,47 @@ TEST(SpectrumContractTest, RejectsBadGridsAndOptions) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SpectrumTest, SpreadFillsTheRidgeOfAFastChirpAndKeepsTheTotal) {
+  // A chirp whose frequency moves 0.1 Hz per sample (from 100 to 500 Hz over kN samples) on
+  // bins of 0.025 Hz: one sample per bin would light one bin in four along the ridge. Spread,
+  // every bin between a sample's frequency and the next one's is lit, and the energy is the
+  // same.
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(kN), 1);
+  const double f0 = 100.0, rate = 0.1 * kFs;  // Hz/s: 0.1 Hz per sample
+  for (std::size_t i = 0; i < kN; ++i) {
+    const double t = static_cast<double>(i) / kFs;
+    m(static_cast<Eigen::Index>(i), 0) =
+        std::cos(2.0 * std::numbers::pi * (f0 * t + 0.5 * rate * t * t));
+  }
+  const auto inst = analytic(m);
+  HilbertSpectrumOptions so;
+  so.grid = {300.0, 320.0, 800, FrequencyScale::linear};  // 0.025 Hz bins, mid-run
+  const auto plain = hilbert_spectrum(inst, so);
+  so.spread = true;
+  const auto spread = hilbert_spectrum(inst, so);
+  // Lit bins inside the ridge's range: plain about 1 in 4, spread all of them.
+  const auto lit = [](const HilbertSpectrum& s) {
+    const auto d = s.dense();
+    const Eigen::VectorXd col = d.colwise().sum().transpose();
+    std::size_t first = 0, last = 0, on = 0;
+    for (Eigen::Index b = 0; b < col.size(); ++b) {
+      if (col(b) > 0.0) {
+        if (on == 0) first = static_cast<std::size_t>(b);
+        last = static_cast<std::size_t>(b);
+        ++on;
+      }
+    }
+    return static_cast<double>(on) / static_cast<double>(last - first + 1);
+  };
+  std::printf("[ measured ] lit fraction of the ridge: plain %.3f, spread %.3f\n", lit(plain),
+              lit(spread));
+  EXPECT_LT(lit(plain), 0.4);
+  EXPECT_GT(lit(spread), 0.99);
+  // The same energy where both paths lie inside the grid (all but the two edge samples).
+  EXPECT_NEAR(spread.total(), plain.total(), 2e-3 * plain.total());
+}
+
+}  // namespace

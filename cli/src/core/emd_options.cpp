@@ -348,6 +348,10 @@ void add_spectrum_options(CLI::App* cmd, SpectrumArgs& a) {
   cmd->add_flag("--keep-unreliable", a.keep_unreliable,
                 "Also accumulate samples flagged unreliable (ends, negative frequency, "
                 "amplitude near zero)");
+  cmd->add_flag("--spread", a.spread,
+                "Spread each sample over the bins its instantaneous frequency passes through to "
+                "the next sample's: a continuous ridge on bins finer than the frequency's change "
+                "per sample (totals unchanged)");
 }
 
 hht::InstantaneousOptions instantaneous_options(const SpectrumArgs& a, double fs) {
@@ -370,6 +374,7 @@ hht::HilbertSpectrumOptions spectrum_options(const SpectrumArgs& a, std::size_t 
       {{"energy", hht::SpectrumValue::energy}, {"amplitude", hht::SpectrumValue::amplitude}});
   o.decimation = a.decimate > 0 ? a.decimate : std::max<std::size_t>(1, (n + 1999) / 2000);
   o.exclude = a.keep_unreliable ? std::uint8_t{0} : hht::kUnreliable;
+  o.spread = a.spread;
   return o;
 }
 

@@ -88,6 +88,7 @@ struct SpectrumArgs {
   std::string value = "energy";
   std::size_t decimate = 0;  ///< 0 = automatic: about 2000 time steps
   bool keep_unreliable = false;
+  bool spread = false;  ///< spread each sample over the bins its IF passes to the next
 };
 void add_spectrum_options(CLI::App* cmd, SpectrumArgs& a);
 [[nodiscard]] hht::InstantaneousOptions instantaneous_options(const SpectrumArgs& a, double fs);

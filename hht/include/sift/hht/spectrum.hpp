@@ -53,6 +53,12 @@ struct HilbertSpectrumOptions {
   std::size_t decimation = 1;
   /// Samples whose flags have any of these bits contribute nothing; 0 keeps every sample.
   std::uint8_t exclude = kUnreliable;
+  /// Spread each sample's value over the bins its instantaneous frequency passes through on
+  /// the way to the next sample's (same IMF, both kept), in proportion to the overlap, instead
+  /// of putting it all in its own bin: bins finer than the frequency's change per sample then
+  /// show a continuous ridge, not dots with holes between them. Totals are unchanged (a part
+  /// outside the grid is dropped, as a sample outside it is).
+  bool spread = false;
   void validate() const;
 };
 
