@@ -239,9 +239,8 @@ double mean_frequency(const double* c, std::size_t n) noexcept {
 
 }  // namespace
 
-std::vector<double> auto_mask_frequencies(const double* x, Workspace& ws, const EmdOptions& opts,
+std::vector<double> auto_mask_frequencies(const double* x, std::size_t n, const EmdOptions& opts,
                                           const MaskOptions& mask) {
-  const std::size_t n = ws.n;
   std::vector<double> f = spectral_peaks(x, n, mask.max_imfs);
   if (f.empty()) return f;
   // Iterated masking (after Fosso & Molinas 2018): decompose with the masks, move each mask to
@@ -264,14 +263,13 @@ std::vector<double> auto_mask_frequencies(const double* x, Workspace& ws, const 
     f = g;
     if (moved < 1e-3) break;
   }
-  (void)ws;
   return f;
 }
 
 std::vector<double> mask_frequencies(const double* x, Workspace& ws, const EmdOptions& opts,
                                      const MaskOptions& mask) {
   if (!mask.orders.empty()) return {};
-  if (mask.automatic) return auto_mask_frequencies(x, ws, opts, mask);
+  if (mask.automatic) return auto_mask_frequencies(x, ws.n, opts, mask);
   if (!mask.frequencies.empty()) return mask.frequencies;
   const std::size_t n = ws.n;
   std::vector<double> first(n), freqs;
