@@ -77,7 +77,4 @@ if(SIFT_INSTALL)
                                    COMPATIBILITY SameMinorVersion)
   install(FILES ${PROJECT_BINARY_DIR}/siftConfig.cmake ${PROJECT_BINARY_DIR}/siftConfigVersion.cmake
                 cmake/FindFFTW3.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sift)
-  if(SIFT_BUILD_CLI)
-    install(TARGETS sift RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  endif()
 endif()

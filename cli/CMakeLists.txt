@@ -1,24 +1,49 @@
-# The sift program. Everything testable lives in sift_cli_core (signal I/O, plotting, shared
-# option helpers); each command is one file in src/commands/ that registers itself, compiled
-# straight into the executable so that its registrar object is never dropped by the linker.
-file(GLOB SIFT_CLI_CORE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/plot/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/study/*.cpp)
-add_library(sift_cli_core STATIC ${SIFT_CLI_CORE_SOURCES})
-target_include_directories(sift_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_features(sift_cli_core PUBLIC cxx_std_20)
-target_compile_definitions(sift_cli_core PUBLIC SIFT_VERSION="${PROJECT_VERSION}"
-                           SIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(sift_cli_core
-  PUBLIC sift::fft sift::hht sift::sim CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
-         PkgConfig::CAIRO
-  PRIVATE PkgConfig::SNDFILE PkgConfig::FONTCONFIG)
-sift_target_warnings(sift_cli_core)
+# The program side of Sift, as layers with one-way dependencies (checked by
+# tests/include_check):
+#   io/        sift::io     readers, writers, atomic files (exported, installable)
+#   plot/      sift::plot   figures rendered with cairo (exported, installable)
+#   pipeline/  sift_pipeline  what commands and study share: input selection, the decomposition
+#                           and Hilbert-spectrum settings, ridges, figures of spectra, the
+#                           powertrain configuration file (internal)
+#   study/     sift_study   the paper's study, stage by stage (internal)
+#   app/       the sift program: the command-line facade over CLI11 (args.*), the option
+#              groups, and one file per command in app/commands/ that registers itself; the
+#              commands are compiled into the executable so that no registrar is dropped.
+add_subdirectory(io)
+add_subdirectory(plot)
 
-file(GLOB SIFT_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/commands/*.cpp)
-add_executable(sift ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp ${SIFT_COMMAND_SOURCES})
-target_link_libraries(sift PRIVATE sift_cli_core)
+file(GLOB SIFT_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp)
+add_library(sift_pipeline STATIC ${SIFT_PIPELINE_SOURCES})
+target_include_directories(sift_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sift_pipeline PUBLIC sift::io sift::plot sift::fft sift::hht sift::sim
+                                           nlohmann_json::nlohmann_json fmt::fmt)
+sift_target_warnings(sift_pipeline)
+
+file(GLOB SIFT_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp)
+add_library(sift_study STATIC ${SIFT_STUDY_SOURCES})
+target_compile_definitions(sift_study PRIVATE SIFT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(sift_study PUBLIC sift_pipeline)
+sift_target_warnings(sift_study)
+
+add_library(sift_app STATIC ${CMAKE_CURRENT_SOURCE_DIR}/app/args.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/app/command.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/app/option_groups.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/app/bench_util.cpp)
+target_link_libraries(sift_app PUBLIC sift_study PRIVATE CLI11::CLI11)
+sift_target_warnings(sift_app)
+
+file(GLOB SIFT_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/commands/*.cpp)
+add_executable(sift ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp ${SIFT_COMMAND_SOURCES})
+target_compile_definitions(sift PRIVATE SIFT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(sift PRIVATE sift_app CLI11::CLI11)
 sift_target_warnings(sift)
 set_target_properties(sift PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+if(SIFT_INSTALL)
+  include(GNUInstallDirs)
+  install(TARGETS sift RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # The paper's powertrain as a configuration file to copy and edit (sift simulate --config);
+  # the program's default is the same Table 1-3 parameters, built in.
+  install(FILES ${PROJECT_SOURCE_DIR}/samples/dct_powertrain.json
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/sift/examples)
+endif()

@@ -11,16 +11,16 @@
 #include <limits>
 #include <numbers>
 
-#include "core/errors.hpp"
-#include "io/atomic_file.hpp"
-#include "io/npy.hpp"
-#include "io/signal.hpp"
-#include "io/writers.hpp"
+#include "pipeline/errors.hpp"
 #include "run_sift.hpp"
+#include "sift/io/atomic_file.hpp"
+#include "sift/io/npy.hpp"
+#include "sift/io/signal.hpp"
+#include "sift/io/writers.hpp"
 
 namespace {
 
-using sift::cli::InputError;
+using InputError = sift::io::Error;
 using sift::test::TempDir;
 using testing::HasSubstr;
 namespace fs = std::filesystem;
@@ -69,7 +69,7 @@ std::string input_error_of(F&& f) {
 
 TEST(CsvIo, RoundTripIsExactWithSeventeenDigits) {
   TempDir d;
-  sift::cli::Table t;
+  sift::io::Table t;
   const double fs = 1234.5;
   std::vector<double> time(300), a = tone(300, 50, fs), b(300);
   for (std::size_t i = 0; i < 300; ++i) {
@@ -78,8 +78,8 @@ TEST(CsvIo, RoundTripIsExactWithSeventeenDigits) {
   }
   t.names = {"time_s", "a", "b"};
   t.columns = {time, a, b};
-  sift::cli::write_csv(d / "x.csv", t, {"sift test", {{"alpha", "1"}}});
-  const auto s = sift::cli::read_csv(d / "x.csv");
+  sift::io::write_csv(d / "x.csv", t, {"sift test", {{"alpha", "1"}}});
+  const auto s = sift::io::read_csv(d / "x.csv");
   EXPECT_NEAR(s.sample_rate, fs, 1e-9 * fs);
   ASSERT_EQ(s.channels.size(), 2u);
   EXPECT_EQ(s.channel_names, (std::vector<std::string>{"a", "b"}));
@@ -94,19 +94,19 @@ TEST(CsvIo, RoundTripIsExactWithSeventeenDigits) {
 TEST(CsvIo, ReadsOneColumnWithFsSemicolonDecimalCommaTabsAndComments) {
   TempDir d;
   write_text(d / "one.csv", "# a comment\n\n0.5\n-0.25\n1e-3\n");
-  sift::cli::ReadOptions ro;
+  sift::io::ReadOptions ro;
   ro.sample_rate = 100.0;
-  auto s = sift::cli::read_csv(d / "one.csv", ro);
+  auto s = sift::io::read_csv(d / "one.csv", ro);
   EXPECT_EQ(s.channels[0], (std::vector<double>{0.5, -0.25, 1e-3}));
   EXPECT_EQ(s.sample_rate, 100.0);
 
   write_text(d / "semi.csv", "time;x;y\n0,0;1,5;2\n0,5;-1,25;3\n1,0;0;4\n");
-  s = sift::cli::read_csv(d / "semi.csv");
+  s = sift::io::read_csv(d / "semi.csv");
   EXPECT_DOUBLE_EQ(s.sample_rate, 2.0);
   EXPECT_EQ(s.channels[0], (std::vector<double>{1.5, -1.25, 0.0}));
 
   write_text(d / "tab.tsv", "t\tv\r\n0\t1\r\n0.001\t2\r\n# mid comment\r\n0.002\t3\r\n");
-  s = sift::cli::read_csv(d / "tab.tsv");
+  s = sift::io::read_csv(d / "tab.tsv");
   EXPECT_NEAR(s.sample_rate, 1000.0, 1e-9);
   EXPECT_EQ(s.channels[0], (std::vector<double>{1, 2, 3}));
   EXPECT_EQ(*s.start_time, 0.0);
@@ -115,25 +115,25 @@ TEST(CsvIo, ReadsOneColumnWithFsSemicolonDecimalCommaTabsAndComments) {
 TEST(CsvIo, NamesTheFirstRowThatBreaksUniformTime) {
   TempDir d;
   write_text(d / "jitter.csv", "time_s,x\n0,1\n0.01,2\n0.02,3\n0.0300001,4\n0.04,5\n");
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_csv(d / "jitter.csv"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_csv(d / "jitter.csv"); }),
               HasSubstr("line 5"));
   // 1e-7 relative jitter is inside the 1e-6 tolerance.
   write_text(d / "ok.csv", "time_s,x\n0,1\n0.01,2\n0.020000001,3\n0.03,4\n");
-  EXPECT_NO_THROW((void)sift::cli::read_csv(d / "ok.csv"));
+  EXPECT_NO_THROW((void)sift::io::read_csv(d / "ok.csv"));
   write_text(d / "back.csv", "time_s,x\n0.2,1\n0.1,2\n0,3\n");
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_csv(d / "back.csv"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_csv(d / "back.csv"); }),
               HasSubstr("does not increase"));
 }
 
 TEST(NpyIo, TableRoundTripsWithSideFileAndAlignedHeader) {
   TempDir d;
-  sift::cli::Table t;
+  sift::io::Table t;
   const double fs = 500.0;
   std::vector<double> time(77), x = tone(77, 20, fs), y = tone(77, 7, fs, 0.1);
   for (std::size_t i = 0; i < 77; ++i) time[i] = static_cast<double>(i) / fs;
   t.names = {"time_s", "x", "y"};
   t.columns = {time, x, y};
-  sift::cli::write_npy_table(d / "t.npy", t, {"cmd", {}}, fs);
+  sift::io::write_npy_table(d / "t.npy", t, {"cmd", {}}, fs);
   const std::string bytes = sift::test::slurp(d / "t.npy");
   ASSERT_GE(bytes.size(), 10u);
   EXPECT_EQ(bytes.substr(0, 6), "\x93NUMPY");
@@ -144,7 +144,7 @@ TEST(NpyIo, TableRoundTripsWithSideFileAndAlignedHeader) {
   EXPECT_EQ(bytes.size(), 10 + header_len + 77 * 3 * sizeof(double));
   EXPECT_THAT(bytes.substr(10, header_len), HasSubstr("'fortran_order': True"));
   EXPECT_THAT(bytes.substr(10, header_len), HasSubstr("'shape': (77, 3)"));
-  const auto s = sift::cli::read_npy(d / "t.npy");
+  const auto s = sift::io::read_npy(d / "t.npy");
   EXPECT_EQ(s.sample_rate, fs);
   EXPECT_EQ(s.channel_names, (std::vector<std::string>{"x", "y"}));
   EXPECT_EQ(s.channels[0], x);
@@ -165,14 +165,13 @@ TEST(NpyIo, ReadsCOrderAndOtherDtypes) {
     bytes += static_cast<char>(v & 0xFF);
     bytes += static_cast<char>((v >> 8) & 0xFF);
   }
-  const auto a = sift::cli::parse_npy(bytes, "mem.npy");
+  const auto a = sift::io::parse_npy(bytes, "mem.npy");
   ASSERT_EQ(a.shape, (std::vector<std::size_t>{2, 3}));
   EXPECT_EQ(a.at(0, 2), 3.0);
   EXPECT_EQ(a.at(1, 0), 4.0);
   EXPECT_EQ(a.at(1, 2), -6.0);
-  EXPECT_THAT(input_error_of([&] {
-                (void)sift::cli::parse_npy(bytes.substr(0, bytes.size() - 1), "cut.npy");
-              }),
+  EXPECT_THAT(input_error_of(
+                  [&] { (void)sift::io::parse_npy(bytes.substr(0, bytes.size() - 1), "cut.npy"); }),
               HasSubstr("truncated"));
 }
 
@@ -188,15 +187,15 @@ TEST(NpyIo, FuzzFoundHugeDtypeWidthAndShapeAreInputErrors) {
   };
   const std::string wide = npy_with_header("{'descr': '<f" + std::string(90, '4') +
                                            "8', 'fortran_order': False, 'shape': (2,), }");
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::parse_npy(wide, "wide.npy"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::parse_npy(wide, "wide.npy"); }),
               HasSubstr("wide.npy: not a usable NPY file"));
   const std::string huge = npy_with_header(
       "{'descr': '<f8', 'fortran_order': False, 'shape': (4294967296, 4294967296), }");
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::parse_npy(huge, "huge.npy"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::parse_npy(huge, "huge.npy"); }),
               HasSubstr("shape too large"));
   const std::string digits = npy_with_header(
       "{'descr': '<f8', 'fortran_order': False, 'shape': (99999999999999999999999,), }");
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::parse_npy(digits, "digits.npy"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::parse_npy(digits, "digits.npy"); }),
               HasSubstr("bad shape"));
 }
 
@@ -206,16 +205,16 @@ TEST(NpyIo, FuzzFoundHugeDtypeWidthAndShapeAreInputErrors) {
 TEST(BadInput, FuzzFoundListChunkHangIsRefusedQuickly) {
   const std::string path =
       sift::test::source_path("tests/fuzz/corpus/audio/regression-list-chunk-hang.wav");
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_audio(path); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_audio(path); }),
               HasSubstr("malformed WAV"));
   const std::string bytes = sift::test::slurp(path);
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::parse_audio(bytes, "mem.wav"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::parse_audio(bytes, "mem.wav"); }),
               HasSubstr("mem.wav: malformed WAV"));
 }
 
 struct AudioCase {
   const char* ext;
-  sift::cli::AudioEncoding enc;
+  sift::io::AudioEncoding enc;
   double tolerance;  // the format's precision for |x| <= 1
 };
 
@@ -231,36 +230,37 @@ TEST_P(AudioRoundTrip, WritesAndReadsBackWithinFormatPrecision) {
   const auto a = tone(150000, 441.0, fs, 0.9);
   const auto b = tone(150000, 97.0, fs, -0.5);
   const std::string path = d / (std::string("x") + c.ext);
-  sift::cli::write_audio(path, {a, b}, fs, c.enc, "round trip");
-  const auto s = sift::cli::read_audio(path);
+  sift::io::write_audio(path, {a, b}, fs, c.enc, "round trip");
+  const auto s = sift::io::read_audio(path);
   EXPECT_EQ(s.sample_rate, fs);
   ASSERT_EQ(s.channels.size(), 2u);
   EXPECT_EQ(s.frames(), a.size());
   EXPECT_LE(max_abs_diff(s.channels[0], a), c.tolerance);
   EXPECT_LE(max_abs_diff(s.channels[1], b), c.tolerance);
-  EXPECT_EQ(sift::cli::select_channel(s, "2").samples, s.channels[1]);
+  EXPECT_EQ(sift::io::select_channel(s, "2").samples, s.channels[1]);
   expect_folder_holds(d, {std::string("x") + c.ext});
 }
 
 // float32 keeps 24 bits of mantissa: |x| < 1 within 2^-24; PCM_24 quantises to 2^-23 steps
 // (half a step of rounding error, plus libsndfile's scaling by 2^23 - 1 rather than 2^23).
 // Vorbis is lossy: the tolerance is loose and only checks that the tones survive.
-INSTANTIATE_TEST_SUITE_P(
-    Formats, AudioRoundTrip,
-    testing::Values(AudioCase{".wav", sift::cli::AudioEncoding::float32, 6e-8},
-                    AudioCase{".wav", sift::cli::AudioEncoding::pcm24, 2.5e-7},
-                    AudioCase{".flac", sift::cli::AudioEncoding::pcm24, 2.5e-7},
-                    AudioCase{".aiff", sift::cli::AudioEncoding::pcm24, 2.5e-7},
-                    AudioCase{".rf64", sift::cli::AudioEncoding::float32, 6e-8},
-                    AudioCase{".ogg", sift::cli::AudioEncoding::pcm24, 0.1}),
-    [](const auto& param_info) {
-      return std::string(param_info.param.ext + 1) +
-             (param_info.param.enc == sift::cli::AudioEncoding::float32 ? "Float" : "Pcm24");
-    });
+INSTANTIATE_TEST_SUITE_P(Formats, AudioRoundTrip,
+                         testing::Values(AudioCase{".wav", sift::io::AudioEncoding::float32, 6e-8},
+                                         AudioCase{".wav", sift::io::AudioEncoding::pcm24, 2.5e-7},
+                                         AudioCase{".flac", sift::io::AudioEncoding::pcm24, 2.5e-7},
+                                         AudioCase{".aiff", sift::io::AudioEncoding::pcm24, 2.5e-7},
+                                         AudioCase{".rf64", sift::io::AudioEncoding::float32, 6e-8},
+                                         AudioCase{".ogg", sift::io::AudioEncoding::pcm24, 0.1}),
+                         [](const auto& param_info) {
+                           return std::string(param_info.param.ext + 1) +
+                                  (param_info.param.enc == sift::io::AudioEncoding::float32
+                                       ? "Float"
+                                       : "Pcm24");
+                         });
 
 TEST(JsonIo, WritesParseableJson) {
   TempDir d;
-  sift::cli::write_json(d / "s.json", {{"a", 1.5}, {"b", {1, 2}}});
+  sift::io::write_json(d / "s.json", {{"a", 1.5}, {"b", {1, 2}}});
   const auto j = nlohmann::json::parse(sift::test::slurp(d / "s.json"));
   EXPECT_EQ(j["a"], 1.5);
 }
@@ -270,14 +270,14 @@ TEST(JsonIo, WritesParseableJson) {
 TEST(BadInput, EmptyMissingFolderAndUnknownFormat) {
   TempDir d;
   write_text(d / "empty.wav", "");
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "empty.wav"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "empty.wav"); }),
               HasSubstr("empty.wav: file is empty"));
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "nope.flac"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "nope.flac"); }),
               HasSubstr("nope.flac: no such file"));
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d.path().string()); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d.path().string()); }),
               HasSubstr("is a folder"));
   write_text(d / "junk.wav", std::string(1000, '\x5a'));
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "junk.wav"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "junk.wav"); }),
               HasSubstr("junk.wav: not a readable audio file"));
 }
 
@@ -290,45 +290,45 @@ TEST(BadInput, UnreadableFileIsRefused) {
     // the check (access(R_OK)) is still exercised by the non-root developer runs.
     GTEST_SKIP() << "running as root: permission bits do not stop reads";
   }
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "locked.csv"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "locked.csv"); }),
               HasSubstr("locked.csv: permission denied"));
 }
 
 TEST(BadInput, TruncatedWavIsRefused) {
   TempDir d;
-  sift::cli::write_audio(d / "full.wav", {tone(4000, 100, 8000)}, 8000,
-                         sift::cli::AudioEncoding::pcm24);
+  sift::io::write_audio(d / "full.wav", {tone(4000, 100, 8000)}, 8000,
+                        sift::io::AudioEncoding::pcm24);
   const std::string full = sift::test::slurp(d / "full.wav");
   write_text(d / "cut.wav", full.substr(0, full.size() / 2));
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "cut.wav"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "cut.wav"); }),
               HasSubstr("cut.wav: truncated"));
   write_text(d / "stub.wav", full.substr(0, 30));
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "stub.wav"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "stub.wav"); }),
               HasSubstr("stub.wav: malformed WAV"));
 }
 
 TEST(BadInput, NonNumericCellNamesRowAndColumn) {
   TempDir d;
   write_text(d / "bad.csv", "# header comment\ntime_s,accel\n0,1\n0.1,abc\n");
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "bad.csv"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "bad.csv"); }),
               HasSubstr("bad.csv: line 4, column 2 ('accel'): 'abc' is not a number"));
   write_text(d / "ragged.csv", "time_s,accel\n0,1\n0.1\n");
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "ragged.csv"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "ragged.csv"); }),
               HasSubstr("line 3 has 1 cells, expected 2"));
   write_text(d / "nodata.csv", "time_s,accel\n# nothing\n");
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "nodata.csv"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "nodata.csv"); }),
               HasSubstr("no data rows"));
 }
 
 TEST(BadInput, NonFiniteSamplesRefusedWithCountUnlessAllowed) {
   TempDir d;
   write_text(d / "nan.csv", "x\n1\nnan\n2\ninf\n-inf\n");
-  sift::cli::ReadOptions ro;
+  sift::io::ReadOptions ro;
   ro.sample_rate = 10.0;
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "nan.csv", ro); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "nan.csv", ro); }),
               HasSubstr("3 NaN/Inf samples (first: channel x, sample 1)"));
   ro.allow_nonfinite = true;
-  const auto s = sift::cli::read_signal(d / "nan.csv", ro);
+  const auto s = sift::io::read_signal(d / "nan.csv", ro);
   EXPECT_TRUE(std::isnan(s.channels[0][1]));
   EXPECT_EQ(s.channels[0][3], std::numeric_limits<double>::infinity());
 }
@@ -336,31 +336,30 @@ TEST(BadInput, NonFiniteSamplesRefusedWithCountUnlessAllowed) {
 TEST(BadInput, SampleRateZeroNegativeMissingOrContradicting) {
   TempDir d;
   write_text(d / "one.csv", "x\n1\n2\n");
-  sift::cli::ReadOptions ro;
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "one.csv", ro); }),
+  sift::io::ReadOptions ro;
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "one.csv", ro); }),
               HasSubstr("give the sample rate with --fs"));
   for (double bad : {0.0, -8000.0, std::numeric_limits<double>::quiet_NaN()}) {
     ro.sample_rate = bad;
-    EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "one.csv", ro); }),
+    EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "one.csv", ro); }),
                 HasSubstr("is not a sample rate"));
   }
-  sift::cli::write_audio(d / "a.wav", {tone(100, 10, 1000)}, 1000,
-                         sift::cli::AudioEncoding::float32);
+  sift::io::write_audio(d / "a.wav", {tone(100, 10, 1000)}, 1000, sift::io::AudioEncoding::float32);
   ro.sample_rate = 44100.0;
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::read_signal(d / "a.wav", ro); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::read_signal(d / "a.wav", ro); }),
               HasSubstr("disagrees with the file's 1000 Hz"));
 }
 
 TEST(BadInput, MissingOutputFolderLeavesNothing) {
   TempDir d;
-  sift::cli::Table t{{"x"}, {{1.0, 2.0}}};
-  EXPECT_THAT(input_error_of([&] { sift::cli::write_csv(d / "no/such/x.csv", t, {}); }),
+  sift::io::Table t{{"x"}, {{1.0, 2.0}}};
+  EXPECT_THAT(input_error_of([&] { sift::io::write_csv(d / "no/such/x.csv", t, {}); }),
               HasSubstr("output folder"));
-  EXPECT_THAT(input_error_of([&] {
-                sift::cli::write_audio(d / "loud.flac", {{0.5, 1.5}}, 1000,
-                                       sift::cli::AudioEncoding::pcm24);
-              }),
-              HasSubstr("within [-1, 1]"));
+  EXPECT_THAT(
+      input_error_of([&] {
+        sift::io::write_audio(d / "loud.flac", {{0.5, 1.5}}, 1000, sift::io::AudioEncoding::pcm24);
+      }),
+      HasSubstr("within [-1, 1]"));
   expect_folder_holds(d, {});
 }
 
@@ -368,14 +367,14 @@ TEST(AtomicFile, UncommittedWriteLeavesNoFileAndKeepsTheOldOne) {
   TempDir d;
   write_text(d / "keep.csv", "old\n");
   {
-    sift::cli::AtomicFile f(d / "keep.csv");
+    sift::io::AtomicFile f(d / "keep.csv");
     f.stream() << "half a result";
     // destroyed without commit(), as when an exception unwinds
   }
   EXPECT_EQ(sift::test::slurp(d / "keep.csv"), "old\n");
   expect_folder_holds(d, {"keep.csv"});
   {
-    sift::cli::AtomicFile f(d / "keep.csv");
+    sift::io::AtomicFile f(d / "keep.csv");
     f.stream() << "new\n";
     f.commit();
   }
@@ -384,17 +383,17 @@ TEST(AtomicFile, UncommittedWriteLeavesNoFileAndKeepsTheOldOne) {
 }
 
 TEST(SelectChannel, ByIndexNameAndErrors) {
-  sift::cli::Signal s;
+  sift::io::Signal s;
   s.path = "m.csv";
   s.sample_rate = 10;
   s.channel_names = {"a", "b"};
   s.channels = {{1.0}, {2.0}};
-  EXPECT_EQ(sift::cli::select_channel(s, "").samples[0], 1.0);
-  EXPECT_EQ(sift::cli::select_channel(s, "b").samples[0], 2.0);
-  EXPECT_EQ(sift::cli::select_channel(s, "2").name, "b");
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::select_channel(s, "3"); }),
+  EXPECT_EQ(sift::io::select_channel(s, "").samples[0], 1.0);
+  EXPECT_EQ(sift::io::select_channel(s, "b").samples[0], 2.0);
+  EXPECT_EQ(sift::io::select_channel(s, "2").name, "b");
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::select_channel(s, "3"); }),
               HasSubstr("--channel 3 out of range: the file has 2 channels"));
-  EXPECT_THAT(input_error_of([&] { (void)sift::cli::select_channel(s, "c"); }),
+  EXPECT_THAT(input_error_of([&] { (void)sift::io::select_channel(s, "c"); }),
               HasSubstr("no channel named 'c'; the channels are: a, b"));
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// The plotting layer (cli/src/plot) and `sift plot`. Pictures are checked by reading the PNG
-// back with cairo and measuring pixels where the layout says things are.
-#include "plot/plot.hpp"
+// The plotting layer (sift::plot, cli/plot) and `sift plot`. Pictures are checked by reading the
+// PNG back with cairo and measuring pixels where the layout says things are.
+#include "sift/plot/plot.hpp"
 
 #include <cairo.h>
 #include <fmt/core.h>
@@ -18,12 +18,12 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
+#include "pipeline/errors.hpp"
 #include "run_sift.hpp"
 
 namespace {
 
-namespace plot = sift::cli::plot;
+namespace plot = sift::plot;
 using sift::test::TempDir;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
@@ -615,9 +615,8 @@ TEST(RenderTest, SvgIsWellFormedXml) {
 TEST(RenderTest, FailedRenderLeavesNoFile) {
   TempDir dir;
   const std::string missing = dir / "no/such/folder/out.png";
-  EXPECT_THROW(plot::render_png(tone_figure(), missing, 400, 300), sift::cli::InputError);
-  EXPECT_THROW(plot::render_svg(tone_figure(), dir / "no/out.svg", 400, 300),
-               sift::cli::InputError);
+  EXPECT_THROW(plot::render_png(tone_figure(), missing, 400, 300), sift::io::Error);
+  EXPECT_THROW(plot::render_svg(tone_figure(), dir / "no/out.svg", 400, 300), sift::io::Error);
   // A figure that fails validation writes nothing either.
   plot::Figure bad = tone_figure();
   bad.panels[0].heatmap->x.clear();

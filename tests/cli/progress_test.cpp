@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "core/progress.hpp"
+#include "sift/io/progress.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@ using testing::HasSubstr;
 TEST(Progress, DisabledDrawsNothing) {
   testing::internal::CaptureStderr();
   {
-    sift::cli::Progress p("quiet", 10, false);
+    sift::io::Progress p("quiet", 10, false);
     for (int i = 0; i < 10; ++i) p.advance();
     p.finish();
   }
@@ -24,7 +24,7 @@ TEST(Progress, DisabledDrawsNothing) {
 TEST(Progress, EnabledDrawsABarEndingAtHundredPercentFromManyThreads) {
   testing::internal::CaptureStderr();
   {
-    sift::cli::Progress p("ensemble", 400, true);
+    sift::io::Progress p("ensemble", 400, true);
     std::vector<std::thread> workers;
     for (int t = 0; t < 4; ++t) {
       workers.emplace_back([&p] {
@@ -41,6 +41,6 @@ TEST(Progress, EnabledDrawsABarEndingAtHundredPercentFromManyThreads) {
   EXPECT_EQ(err.back(), '\n');
 }
 
-TEST(Progress, NotWantedWhenQuiet) { EXPECT_FALSE(sift::cli::Progress::wanted(true)); }
+TEST(Progress, NotWantedWhenQuiet) { EXPECT_FALSE(sift::io::Progress::wanted(true)); }
 
 }  // namespace

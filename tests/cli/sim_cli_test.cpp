@@ -11,10 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/errors.hpp"
-#include "io/powertrain_config.hpp"
-#include "io/signal.hpp"
+#include "pipeline/errors.hpp"
+#include "pipeline/powertrain_config.hpp"
 #include "run_sift.hpp"
+#include "sift/io/signal.hpp"
 #include "sift/sim/dct.hpp"
 #include "sift/sim/modes.hpp"
 
@@ -145,7 +145,7 @@ TEST(SiftSimulate, WavKeepsPhysicalUnitsInFloat) {
   const json m = json::parse(sift::test::slurp(out + ".manifest.json"));
   EXPECT_EQ(m["channels"], json({"theta_J2-theta_J1", "rpm"}));
   EXPECT_TRUE(m["time_column"].is_null());
-  const sift::cli::Signal s = sift::cli::read_signal(out);
+  const sift::io::Signal s = sift::io::read_signal(out);
   ASSERT_EQ(s.channels.size(), 2U);
   EXPECT_EQ(s.frames(), 201U);
   EXPECT_EQ(s.sample_rate, 4000.0);

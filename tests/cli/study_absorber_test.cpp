@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// End to end: `sift study OUT --quick --only absorber` (cli/src/study/absorber.cpp), run once;
+// End to end: `sift study OUT --quick --only absorber` (cli/study/stage_absorber.cpp), run once;
 // the checks read its summary.json, CSVs and report.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

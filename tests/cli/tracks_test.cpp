@@ -2,8 +2,8 @@
 // End to end: several readings of one map (issue #14, item 3). `sift marginal --peaks K` on two
 // tones of known amplitude, `sift dominant --tracks K` (stft and hht) on the same tones and on
 // a pair of linear chirps, `sift dominant --orders` on a synthetic run-up whose orders have
-// known amplitudes, and the usage errors. Also the glue of core/tracks.hpp on hand-made input.
-#include "core/tracks.hpp"
+// known amplitudes, and the usage errors. Also the glue of pipeline/tracks.hpp on hand-made input.
+#include "pipeline/tracks.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
 #include "csv.hpp"
+#include "pipeline/errors.hpp"
 #include "run_sift.hpp"
 
 namespace {

@@ -1,7 +1,12 @@
-# Fails when an #include runs against the module graph  cli -> {hht -> fft, sim}.
+# Fails when an #include runs against the module graph
+#   libraries:  hht -> fft;  sim alone
+#   program:    io <- plot <- pipeline (+ fft, hht, sim) <- study <- app
 #   fft/ includes nothing of hht/, sim/, cli/;  hht/ nothing of sim/, cli/;  sim/ nothing of fft/, hht/, cli/;
-#   no public header (*/include/**) includes fftw3.h, a SUNDIALS header or sndfile.h;
-#   fftw3.h appears in one source file of fft/ only, SUNDIALS headers in one source file of sim/ only.
+#   cli/io/ nothing of Sift's libraries, plot, pipeline, study, app; cli/plot/ nothing above io;
+#   cli/pipeline/ nothing of study/, app/; cli/study/ nothing of app/;
+#   no public header (*/include/**) includes fftw3.h, a SUNDIALS header, sndfile.h or cairo;
+#   fftw3.h appears in one source file of fft/ only, SUNDIALS headers in one source file of sim/ only,
+#   sndfile.h only in cli/io/src, cairo only in cli/plot/src, CLI11 in two files of cli/app only.
 # Usage: cmake -DROOT=<tree> -P check_includes.cmake
 if(NOT ROOT)
   message(FATAL_ERROR "check_includes: pass -DROOT=<source tree>")
@@ -22,15 +27,22 @@ function(scan module forbidden_re)
   set(violations "${violations}" PARENT_SCOPE)
 endfunction()
 
-scan(fft "[<\"](sift/(hht|sim|cli)/|hht/|sim/|cli/|${sundials_re}|sndfile)")
-scan(hht "[<\"](sift/(sim|cli)/|sim/|cli/|${sundials_re}|sndfile|fftw3)")
-scan(sim "[<\"](sift/(fft|hht|cli)/|fft/|hht/|cli/|fftw3|sndfile)")
+set(program_re "sift/(cli|io|plot)/|cli/|pipeline/|study/|app/|CLI/|cairo|sndfile")
+scan(fft "[<\"](sift/(hht|sim)/|hht/|sim/|${program_re}|${sundials_re})")
+scan(hht "[<\"](sift/sim/|sim/|${program_re}|${sundials_re}|fftw3)")
+scan(sim "[<\"](sift/(fft|hht)/|fft/|hht/|${program_re}|fftw3)")
+set(above_io_re "sift/(fft|hht|sim|plot)/|pipeline/|study/|app/|CLI/")
+scan(cli/io "[<\"](${above_io_re}|cairo|fftw3|${sundials_re})")
+scan(cli/plot "[<\"](sift/(fft|hht|sim)/|pipeline/|study/|app/|CLI/|sndfile|fftw3|${sundials_re})")
+scan(cli/pipeline "[<\"](study/|app/|CLI/|cairo|sndfile|fftw3|${sundials_re})")
+scan(cli/study "[<\"](app/|CLI/|cairo|sndfile|fftw3|${sundials_re})")
 
-file(GLOB_RECURSE public_headers ${ROOT}/*/include/*.hpp ${ROOT}/*/include/*.h)
+file(GLOB_RECURSE public_headers ${ROOT}/*/include/*.hpp ${ROOT}/*/include/*.h
+     ${ROOT}/cli/*/include/*.hpp)
 foreach(f ${public_headers})
   file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include")
   foreach(line ${lines})
-    if(line MATCHES "[<\"](fftw3\\.h|sndfile\\.h|sndfile\\.hh|${sundials_re})")
+    if(line MATCHES "[<\"](fftw3\\.h|sndfile\\.h|sndfile\\.hh|cairo|${sundials_re})")
       list(APPEND violations "${f}: public header includes a private dependency: '${line}'")
     endif()
   endforeach()
@@ -53,6 +65,9 @@ function(count_includers module re max what)
 endfunction()
 count_includers(fft "fftw3\\.h" 1 "fftw3.h")
 count_includers(sim "${sundials_re}" 1 "SUNDIALS")
+count_includers(cli "CLI/" 2 "CLI11")
+count_includers(cli "sndfile" 2 "libsndfile")
+count_includers(cli "cairo" 1 "cairo")
 
 if(violations)
   list(JOIN violations "\n  " text)

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The sift program: parses the command line with CLI11 and runs one registered command.
+// Exit codes: 0 success, 1 computation failed, 2 usage or input error.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+#include <stdexcept>
+#include <string>
+
+#include "app/args.hpp"
+#include "app/command.hpp"
+#include "pipeline/errors.hpp"
+
+namespace {
+
+// Freed memory stays with the process. sift runs one job and exits, and its jobs allocate and
+// free signal-sized buffers over and over (benchmarks, ensembles, the study): with glibc's
+// defaults every buffer over 128 kB is a fresh mmap, whose pages fault in (and are zeroed)
+// again each time, which cost half the time of an EMD of 1e4 samples on a machine with
+// expensive page faults (docs/performance.md). Buffers over 32 MB (glibc's ceiling) are still
+// mapped afresh.
+void keep_freed_memory() noexcept {
+#if defined(__GLIBC__)
+  (void)mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  (void)mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace sift::cli;
+  keep_freed_memory();
+  Globals globals;
+  for (int i = 0; i < argc; ++i) {
+    if (i > 0) globals.command_line += ' ';
+    globals.command_line += argv[i];
+  }
+
+  CLI::App app{
+      "Sift: time-frequency analysis of vibration signals.\n"
+      "EMD/EEMD/CEEMDAN/ICEEMDAN and the Hilbert-Huang transform, STFT spectrograms, and a\n"
+      "torsional powertrain simulator (dual-clutch transmission) that feeds them.\n"
+      "Run 'sift COMMAND --help' for the options of a command.",
+      "sift"};
+  app.set_version_flag("-V,--version", std::string("sift ") + SIFT_VERSION);
+  app.add_flag("-q,--quiet", globals.quiet, "No progress bars or notes on stderr");
+  app.option_defaults()->always_capture_default();  // provenance records every default
+  app.require_subcommand(1);
+  app.fallthrough();  // --quiet may come after the command name
+
+  Command root{&app};
+  for (const auto& c : sorted(command_registry())) c.setup(root, globals);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11's own codes run from 100 upwards; usage errors are 2 here, help/version are 0.
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitUsage;
+  } catch (const sift::io::Error& e) {  // InputError is one
+    fmt::print(stderr, "sift: {}\n", e.what());
+    return kExitUsage;
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "sift: {}\n", e.what());
+    return kExitUsage;
+  } catch (const ComputeError& e) {
+    fmt::print(stderr, "sift: {}\n", e.what());
+    return kExitCompute;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "sift: out of memory; try a shorter signal or coarser parameters\n");
+    return kExitCompute;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "sift: {}\n", e.what());
+    return kExitCompute;
+  }
+  return kExitOk;
+}

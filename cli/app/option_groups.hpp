@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The option groups the commands share, so that every command reads its input, decomposes,
+// draws and simulates with the same options. Each fills a pipeline/ struct; what the struct
+// means lives there.
+#pragma once
+
+#include <string>
+
+#include "app/args.hpp"
+#include "pipeline/decompose.hpp"
+#include "pipeline/fft_settings.hpp"
+#include "pipeline/figures.hpp"
+#include "pipeline/globals.hpp"
+#include "pipeline/inputs.hpp"
+#include "pipeline/powertrain_config.hpp"
+#include "sift/io/writers.hpp"
+
+namespace sift::cli {
+
+/// IN, --fs, --channel, --allow-nonfinite.
+void add_input_options(Command* cmd, InputArgs& args);
+/// The provenance of the running command: the command line and the value of every option of
+/// `cmd` (defaults included).
+[[nodiscard]] io::Provenance provenance(const Command* cmd, const Globals& g);
+
+/// The decomposition options; `method_flag` names the method option (a command whose --method
+/// means something else passes e.g. "--emd-method").
+void add_emd_options(Command* cmd, EmdArgs& a, const std::string& method_flag = "--method");
+/// --if, --bins, --fmin, --fmax, --log, --value, --decimate, --keep-unreliable, --spread.
+void add_spectrum_options(Command* cmd, SpectrumArgs& a);
+
+/// --window, --beta, --std, --alpha (and --symmetric when asked for).
+void add_window_options(Command* cmd, WindowArgs& a, bool symmetric_flag = false);
+/// --hop/--overlap for a frame option named `frame_flag`, whose default is `default_text`.
+void add_hop_options(Command* cmd, HopArgs& a, const std::string& frame_flag,
+                     const std::string& default_text);
+
+/// --png, --svg, --width, --height, --cmap, --db-range, --title.
+void add_plot_options(Command* cmd, PlotArgs& a);
+
+/// --config FILE and --variant consistent|paper.
+void add_powertrain_options(Command* cmd, PowertrainArgs& args);
+/// --absorber NODE, --scheme, --order, --freq.
+void add_absorber_options(Command* cmd, AbsorberArgs& args);
+
+}  // namespace sift::cli

@@ -1,0 +1,250 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Audio through libsndfile: WAV, FLAC, AIFF, RF64, OGG/Vorbis and whatever else the installed
+// libsndfile reads. Integer PCM is scaled to [-1, 1) (libsndfile's normalisation); float data
+// is returned as stored. Files are read in blocks of 64 Ki frames.
+#include <fmt/core.h>
+#include <sndfile.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string_view>
+#include <utility>
+
+#include "sift/io/error.hpp"
+#include "sift/io/paths.hpp"
+#include "sift/io/signal.hpp"
+
+namespace sift::io {
+namespace {
+
+struct SndfileCloser {
+  void operator()(SNDFILE* f) const noexcept { sf_close(f); }
+};
+using SndfilePtr = std::unique_ptr<SNDFILE, SndfileCloser>;
+
+std::string format_name(int format) {
+  SF_FORMAT_INFO major{};
+  major.format = format & SF_FORMAT_TYPEMASK;
+  SF_FORMAT_INFO sub{};
+  sub.format = format & SF_FORMAT_SUBMASK;
+  std::string name = "audio";
+  if (sf_command(nullptr, SFC_GET_FORMAT_INFO, &major, sizeof major) == 0 && major.name) {
+    name = major.name;
+  }
+  if (sf_command(nullptr, SFC_GET_FORMAT_INFO, &sub, sizeof sub) == 0 && sub.name) {
+    name += fmt::format(", {}", sub.name);
+  }
+  return name;
+}
+
+void check_truncation(SNDFILE* file, const std::string& path, std::size_t frames_read) {
+  std::string log(1 << 14, '\0');
+  sf_command(file, SFC_GET_LOG_INFO, log.data(), static_cast<int>(log.size()));
+  std::string_view rest(log.c_str());
+  while (!rest.empty()) {
+    const std::size_t eol = rest.find('\n');
+    const std::string_view line = rest.substr(0, eol);
+    rest = eol == std::string_view::npos ? std::string_view{} : rest.substr(eol + 1);
+    const bool container =
+        line.rfind("RIFF", 0) == 0 || line.rfind("FORM", 0) == 0 || line.rfind("RF64", 0) == 0;
+    if (!container && line.find("(should be") != std::string_view::npos) {
+      throw Error(
+          fmt::format("{}: truncated: the audio data is shorter than the header "
+                      "says ({} frames present; libsndfile: '{}')",
+                      path, frames_read, std::string(line)));
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+
+/// Everything after sf_open: shared by the file and the in-memory readers.
+Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
+                   const ReadOptions& opts) {
+  if (info.channels <= 0 || info.samplerate <= 0) {
+    throw Error(
+        fmt::format("{}: header gives {} channels at {} Hz", path, info.channels, info.samplerate));
+  }
+  if (info.frames <= 0) throw Error(fmt::format("{}: no audio frames", path));
+  if (opts.sample_rate && std::abs(*opts.sample_rate - info.samplerate) > 1e-9 * info.samplerate) {
+    throw Error(fmt::format("{}: --fs {} Hz disagrees with the file's {} Hz; drop --fs", path,
+                            *opts.sample_rate, info.samplerate));
+  }
+  const auto channels = static_cast<std::size_t>(info.channels);
+  const auto frames = static_cast<std::size_t>(info.frames);
+  if (channels > 4096) {
+    throw Error(fmt::format("{}: {} channels is more than Sift handles", path, channels));
+  }
+  Signal s;
+  s.path = path;
+  s.format = format_name(info.format);
+  s.sample_rate = static_cast<double>(info.samplerate);
+  s.channels.assign(channels, {});
+  for (std::size_t c = 0; c < channels; ++c) s.channel_names.push_back(fmt::format("ch{}", c + 1));
+
+  // Read in blocks; reserve only up to what a block-wise read has shown to exist, so that a
+  // corrupt header promising 2^60 frames cannot make us allocate before reading.
+  constexpr std::size_t kBlock = 1 << 16;
+  for (auto& c : s.channels) c.reserve(std::min(frames, kBlock * 16));
+  std::vector<double> block(kBlock * channels);
+  std::size_t total = 0;
+  while (true) {
+    const sf_count_t got = sf_readf_double(file, block.data(), static_cast<sf_count_t>(kBlock));
+    if (got <= 0) break;
+    const auto n = static_cast<std::size_t>(got);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t c = 0; c < channels; ++c) s.channels[c].push_back(block[i * channels + c]);
+    }
+    total += n;
+  }
+  if (sf_error(file) != SF_ERR_NO_ERROR) {
+    throw Error(fmt::format("{}: read failed after {} frames: {}", path, total, sf_strerror(file)));
+  }
+  if (total < frames) {
+    throw Error(
+        fmt::format("{}: truncated: the header promises {} frames, only {} are "
+                    "present",
+                    path, frames, total));
+  }
+  // A data chunk that runs past the end of the file: libsndfile shortens `frames` to what is
+  // there and notes "data : N (should be M)" in its log. Container sizes (RIFF/FORM/RF64) are
+  // often wrong in harmless ways and are not held against the file; audio chunks are.
+  check_truncation(file, path, total);
+  static constexpr std::pair<int, const char*> kStrings[] = {
+      {SF_STR_TITLE, "title"},       {SF_STR_COMMENT, "comment"}, {SF_STR_ARTIST, "artist"},
+      {SF_STR_SOFTWARE, "software"}, {SF_STR_DATE, "date"},       {SF_STR_COPYRIGHT, "copyright"},
+      {SF_STR_ALBUM, "album"},       {SF_STR_LICENSE, "license"}, {SF_STR_GENRE, "genre"}};
+  for (const auto& [id, key] : kStrings) {
+    if (const char* v = sf_get_string(file, id); v != nullptr && *v != '\0') s.metadata[key] = v;
+  }
+  return s;
+}
+
+/// libsndfile virtual I/O over a byte string.
+struct MemoryFile {
+  const std::string* bytes;
+  sf_count_t pos = 0;
+};
+
+sf_count_t mem_length(void* user) {
+  return static_cast<sf_count_t>(static_cast<MemoryFile*>(user)->bytes->size());
+}
+sf_count_t mem_seek(sf_count_t offset, int whence, void* user) {
+  auto* m = static_cast<MemoryFile*>(user);
+  const auto size = static_cast<sf_count_t>(m->bytes->size());
+  sf_count_t target = offset;
+  if (whence == SEEK_CUR) target = m->pos + offset;
+  if (whence == SEEK_END) target = size + offset;
+  if (target < 0 || target > size) return -1;
+  m->pos = target;
+  return m->pos;
+}
+sf_count_t mem_read(void* ptr, sf_count_t count, void* user) {
+  auto* m = static_cast<MemoryFile*>(user);
+  const auto size = static_cast<sf_count_t>(m->bytes->size());
+  const sf_count_t n = std::max<sf_count_t>(0, std::min(count, size - m->pos));
+  std::memcpy(ptr, m->bytes->data() + m->pos, static_cast<std::size_t>(n));
+  m->pos += n;
+  return n;
+}
+sf_count_t mem_write(const void*, sf_count_t, void*) { return 0; }
+sf_count_t mem_tell(void* user) { return static_cast<MemoryFile*>(user)->pos; }
+
+/// Walks the chunks of a RIFF/WAVE image before libsndfile sees it. Debian's libsndfile 1.2.0
+/// hangs on a WAVE whose LIST chunk holds sub-chunks claiming more bytes than the LIST has
+/// (found by fuzz_audio; tests/fuzz/corpus/audio/regression-list-chunk-hang.wav), so such
+/// files, and chunks other than `data` that run past the end, are refused here. A `data`
+/// chunk that runs past the end is left to the truncation check after reading. Other formats
+/// pass through unchanged. `read_at(offset, buffer, n)` returns false past the end.
+template <typename ReadAt>
+void check_riff_chunks(ReadAt&& read_at, std::uint64_t size, const std::string& name) {
+  unsigned char h[12];
+  if (size < 12 || !read_at(0, h, 12)) return;
+  if (std::memcmp(h, "RIFF", 4) != 0 || std::memcmp(h + 8, "WAVE", 4) != 0) return;
+  auto le32 = [](const unsigned char* p) {
+    return static_cast<std::uint64_t>(p[0]) | (static_cast<std::uint64_t>(p[1]) << 8) |
+           (static_cast<std::uint64_t>(p[2]) << 16) | (static_cast<std::uint64_t>(p[3]) << 24);
+  };
+  auto bad = [&](const std::string& why) {
+    return Error(fmt::format("{}: malformed WAV: {}", name, why));
+  };
+  std::uint64_t pos = 12;
+  for (int chunks = 0; pos + 8 <= size; ++chunks) {
+    if (chunks > 100000) throw bad("more than 100000 chunks");
+    unsigned char c[8];
+    if (!read_at(pos, c, 8)) return;
+    const std::string id(reinterpret_cast<const char*>(c), 4);
+    const std::uint64_t len = le32(c + 4);
+    const std::uint64_t body = pos + 8;
+    if (id == "data") return;  // audio follows; its length is checked after reading
+    if (len > size - body) {
+      throw bad(fmt::format("chunk '{}' claims {} bytes, {} remain", id, len, size - body));
+    }
+    if (id == "LIST" && len >= 4) {
+      const std::uint64_t end = body + len;
+      for (std::uint64_t sub = body + 4; sub + 8 <= end;) {
+        unsigned char sh[8];
+        if (!read_at(sub, sh, 8)) return;
+        const std::uint64_t sublen = le32(sh + 4);
+        if (sublen > end - (sub + 8)) {
+          throw bad(fmt::format("LIST sub-chunk claims {} bytes, {} remain in the LIST", sublen,
+                                end - (sub + 8)));
+        }
+        sub += 8 + sublen + (sublen & 1);
+      }
+    }
+    pos = body + len + (len & 1);
+  }
+}
+
+}  // namespace
+
+Signal read_audio(const std::string& path, const ReadOptions& opts) {
+  check_readable(path);
+  {
+    std::ifstream in(path, std::ios::binary);
+    const auto size = static_cast<std::uint64_t>(std::filesystem::file_size(path));
+    check_riff_chunks(
+        [&](std::uint64_t off, unsigned char* buf, std::size_t n) {
+          in.clear();
+          in.seekg(static_cast<std::streamoff>(off));
+          in.read(reinterpret_cast<char*>(buf), static_cast<std::streamsize>(n));
+          return in.gcount() == static_cast<std::streamsize>(n);
+        },
+        size, path);
+  }
+  SF_INFO info{};
+  SndfilePtr file(sf_open(path.c_str(), SFM_READ, &info));
+  if (!file) {
+    throw Error(fmt::format("{}: not a readable audio file ({})", path, sf_strerror(nullptr)));
+  }
+  return read_opened(file.get(), info, path, opts);
+}
+
+Signal parse_audio(const std::string& bytes, const std::string& name, const ReadOptions& opts) {
+  check_riff_chunks(
+      [&](std::uint64_t off, unsigned char* buf, std::size_t n) {
+        if (off > bytes.size() || n > bytes.size() - off) return false;
+        std::memcpy(buf, bytes.data() + off, n);
+        return true;
+      },
+      bytes.size(), name);
+  SF_VIRTUAL_IO io{&mem_length, &mem_seek, &mem_read, &mem_write, &mem_tell};
+  MemoryFile mem{&bytes};
+  SF_INFO info{};
+  SndfilePtr file(sf_open_virtual(&io, SFM_READ, &info, &mem));
+  if (!file) {
+    throw Error(fmt::format("{}: not a readable audio file ({})", name, sf_strerror(nullptr)));
+  }
+  return read_opened(file.get(), info, name, opts);
+}
+
+}  // namespace sift::io

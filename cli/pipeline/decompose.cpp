@@ -1,0 +1,324 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "pipeline/decompose.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string_view>
+#include <vector>
+
+#include "pipeline/errors.hpp"
+#include "sift/hht/emd.hpp"
+#include "sift/hht/presets.hpp"
+#include "sift/io/progress.hpp"
+
+namespace sift::cli {
+namespace {
+
+// Comma-separated numbers of a --stop value; InputError naming the whole spec otherwise.
+std::vector<double> numbers_of(const std::string& list, const std::string& spec) {
+  std::vector<double> out;
+  for (const ListedNumber& v : parse_number_list(
+           list, [](double) { return true; },
+           [&](std::string_view item) {
+             return InputError(fmt::format("--stop '{}': '{}' is not a number", spec, item));
+           })) {
+    out.push_back(v.value);
+  }
+  return out;
+}
+
+void apply_stop_rule(const std::string& spec, hht::SiftingOptions& s) {
+  const auto colon = spec.find(':');
+  const auto usage = [&] {
+    return InputError(fmt::format(
+        "--stop '{}': write fixed:N, snumber:S, fixh:S, sd:THRESHOLD, rilling:THETA1,THETA2,ALPHA "
+        "or pyemd:STD_THR",
+        spec));
+  };
+  if (colon == std::string::npos || colon + 1 == spec.size()) throw usage();
+  const std::string kind = spec.substr(0, colon);
+  const std::vector<double> v = numbers_of(spec.substr(colon + 1), spec);
+  const bool whole = v.size() == 1 && v[0] >= 1.0 && v[0] < 1e9 && v[0] == std::floor(v[0]);
+  if (kind == "fixed" && whole) {
+    s.rule = hht::StopRule::fixed;
+    s.fixed_siftings = static_cast<unsigned>(v[0]);
+    s.max_siftings = std::max(s.max_siftings, s.fixed_siftings);
+  } else if (kind == "snumber" && whole) {
+    s.rule = hht::StopRule::s_number;
+    s.s_number = static_cast<unsigned>(v[0]);
+  } else if (kind == "fixh" && whole) {
+    s.rule = hht::StopRule::fix_h;
+    s.s_number = static_cast<unsigned>(v[0]);
+  } else if (kind == "pyemd" && v.size() == 1) {
+    s.rule = hht::StopRule::pyemd;
+    s.sd_threshold = v[0];
+  } else if (kind == "sd" && v.size() == 1) {
+    s.rule = hht::StopRule::cauchy_sd;
+    s.sd_threshold = v[0];
+  } else if (kind == "rilling" && v.size() == 3) {
+    s.rule = hht::StopRule::rilling;
+    s.theta1 = v[0];
+    s.theta2 = v[1];
+    s.alpha = v[2];
+  } else {
+    throw usage();
+  }
+}
+
+template <class E>
+E pick(const std::string& option, const std::string& value,
+       std::initializer_list<std::pair<const char*, E>> names) {
+  std::string known;
+  for (const auto& [name, e] : names) {
+    if (value == name) return e;
+    known += known.empty() ? name : std::string(", ") + name;
+  }
+  throw InputError(fmt::format("{} '{}': use one of {}", option, value, known));
+}
+
+}  // namespace
+
+hht::EmdOptions emd_options(const EmdArgs& a) {
+  hht::EmdOptions eo = hht::preset(a.preset);
+  if (a.max_imfs) eo.max_imfs = *a.max_imfs;
+  if (a.max_siftings) eo.sifting.max_siftings = *a.max_siftings;
+  if (!a.stop.empty()) apply_stop_rule(a.stop, eo.sifting);
+  if (!a.spline.empty()) {
+    eo.spline = pick<hht::Spline>("--spline", a.spline,
+                                  {{"not-a-knot", hht::Spline::not_a_knot},
+                                   {"natural", hht::Spline::natural},
+                                   {"pchip", hht::Spline::pchip},
+                                   {"akima", hht::Spline::akima}});
+  }
+  if (!a.boundary.empty()) {
+    eo.boundary = pick<hht::Boundary>("--boundary", a.boundary,
+                                      {{"mirror", hht::Boundary::mirror},
+                                       {"linear", hht::Boundary::linear_extrapolation},
+                                       {"none", hht::Boundary::none},
+                                       {"antisymmetric", hht::Boundary::antisymmetric}});
+  }
+  eo.validate();
+  return eo;
+}
+
+void warn_if_suspect(const hht::Decomposition& d, const Globals& g) {
+  if (g.quiet) return;
+  if (d.energy_leak > 1.5) {
+    fmt::print(stderr,
+               "sift: warning: energy leak {:.2f} (sum of component energies over the signal's): "
+               "IMFs cancel each other; try --preset rilling or --stop rilling:0.05,0.5,0.05\n",
+               d.energy_leak);
+  }
+  std::size_t capped = 0, first = 0;
+  for (std::size_t k = 0; k < d.stats.size(); ++k) {
+    if (!d.stats[k].converged) {
+      if (capped++ == 0) first = k;
+    }
+  }
+  if (capped > 0) {
+    fmt::print(stderr,
+               "sift: warning: {} IMF(s) hit the sifting cap (first: IMF {} after {} siftings) "
+               "without meeting the stop rule; raise --max-siftings or try --stop sd:0.2\n",
+               capped, first + 1, d.stats[first].siftings);
+  }
+}
+
+namespace {
+
+constexpr std::string_view kOrders = "orders:";
+
+// The positive numbers of a comma-separated list; InputError naming the --mask value otherwise.
+std::vector<double> mask_numbers(const std::string& spec, std::string_view list, const char* what) {
+  std::vector<double> out;
+  for (const ListedNumber& v : parse_number_list(
+           list, [](double x) { return x > 0.0; },
+           [&](std::string_view item) {
+             return InputError(
+                 fmt::format("--mask '{}': '{}' is not {}; write auto, zc, F1,F2,... in Hz or "
+                             "orders:O1,O2,...",
+                             spec, item, what));
+           })) {
+    out.push_back(v.value);
+  }
+  return out;
+}
+
+hht::MaskOptions mask_options(const EmdArgs& a, double fs, std::span<const double> rpm) {
+  hht::MaskOptions m;
+  m.amplitude = a.mask_amplitude;
+  m.phases = a.mask_phases;
+  m.refinements = a.mask_refinements;
+  m.adaptive = a.mask_rule.empty() ? a.preset != "emd" : a.mask_rule == "adaptive";
+  if (a.mask == "zc") return m;
+  if (a.mask == "auto") {
+    m.automatic = true;
+    return m;
+  }
+  const std::string_view spec(a.mask);
+  if (spec.starts_with(kOrders)) {
+    m.orders = mask_numbers(a.mask, spec.substr(kOrders.size()), "an engine order above 0");
+    // The shaft angle, rad, by the trapezoid rule from the speed, and each order's mask
+    // frequency against Nyquist.
+    const std::size_t n = rpm.size();
+    m.shaft_angle.assign(n, 0.0);
+    const double k = 2.0 * std::numbers::pi / 60.0 / fs;
+    for (std::size_t i = 1; i < n; ++i) {
+      m.shaft_angle[i] = m.shaft_angle[i - 1] + k * 0.5 * (rpm[i - 1] + rpm[i]);
+    }
+    double top = 0.0;
+    for (double r : rpm) top = std::max(top, std::abs(r));
+    for (double o : m.orders) {
+      if (o * top / 60.0 >= fs / 2.0) {
+        throw InputError(fmt::format(
+            "--mask '{}': order {} at {} rpm is {} Hz, at or above Nyquist ({} Hz); drop the "
+            "order or give a trace sampled faster",
+            a.mask, o, top, o * top / 60.0, fs / 2.0));
+      }
+    }
+    m.max_imfs = m.orders.size();
+    return m;
+  }
+  for (double hz : mask_numbers(a.mask, spec, "a frequency above 0 Hz")) {
+    if (!(hz < fs / 2.0)) {
+      throw InputError(fmt::format(
+          "--mask '{}': {} Hz is at or above Nyquist ({} Hz); give frequencies below it", a.mask,
+          hz, fs / 2.0));
+    }
+    m.frequencies.push_back(hz / fs);
+  }
+  m.max_imfs = m.frequencies.size();
+  return m;
+}
+
+}  // namespace
+
+bool wants_rpm(const EmdArgs& a) noexcept { return std::string_view(a.mask).starts_with(kOrders); }
+
+std::vector<double> mask_rpm(const EmdArgs& a, const io::Signal& sig, const io::Channel& ch) {
+  if (!wants_rpm(a)) return {};
+  return shaft_speed(a, sig, ch);
+}
+
+std::vector<double> shaft_speed(const EmdArgs& a, const io::Signal& sig, const io::Channel& ch) {
+  if (a.rpm_column.empty()) {
+    throw InputError(fmt::format(
+        "--mask {} follows the shaft speed: name its column with --rpm-column (of {}, or of "
+        "--rpm-file FILE)",
+        a.mask, ch.path));
+  }
+  io::Channel r;
+  if (a.rpm_file.empty()) {
+    r = io::select_channel(sig, a.rpm_column);
+  } else {
+    r = io::select_channel(io::read_signal(a.rpm_file), a.rpm_column);
+    if (r.samples.size() != ch.samples.size() ||
+        std::abs(r.sample_rate - ch.sample_rate) > 1e-9 * ch.sample_rate) {
+      throw InputError(fmt::format(
+          "{}: --rpm-column {} has {} samples at {} Hz, {} has {} at {} Hz; they must match",
+          a.rpm_file, a.rpm_column, r.samples.size(), r.sample_rate, ch.path, ch.samples.size(),
+          ch.sample_rate));
+    }
+  }
+  for (std::size_t i = 0; i < r.samples.size(); ++i) {
+    if (!std::isfinite(r.samples[i])) {
+      throw InputError(
+          fmt::format("{}: --rpm-column {} is not finite at sample {}", r.path, a.rpm_column, i));
+    }
+  }
+  return std::move(r.samples);
+}
+
+DecompositionInput load_decomposition_input(const InputArgs& in, const EmdArgs& a) {
+  if (!wants_rpm(a)) return {load_input(in), {}};
+  io::ReadOptions ro;
+  ro.sample_rate = in.sample_rate;
+  ro.allow_nonfinite = in.allow_nonfinite;
+  const io::Signal sig = io::read_signal(in.path, ro);
+  DecompositionInput d{io::select_channel(sig, in.channel), {}};
+  d.rpm = mask_rpm(a, sig, d.channel);
+  return d;
+}
+
+hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const Globals& g,
+                             double fs, std::span<const double> rpm) {
+  enum class Kind { emd, eemd, ceemdan, iceemdan };
+  const Kind kind = pick<Kind>("--method", a.method,
+                               {{"emd", Kind::emd},
+                                {"eemd", Kind::eemd},
+                                {"ceemdan", Kind::ceemdan},
+                                {"iceemdan", Kind::iceemdan}});
+  const hht::EmdOptions eo = emd_options(a);
+  if (wants_rpm(a) && rpm.size() != x.size()) {
+    throw InputError(fmt::format("--mask {}: the shaft speed has {} values for {} samples", a.mask,
+                                 rpm.size(), x.size()));
+  }
+  if (kind == Kind::emd) {
+    hht::Decomposition d =
+        a.mask.empty() ? hht::emd(x, eo) : hht::mask_emd(x, eo, mask_options(a, fs, rpm));
+    warn_if_suspect(d, g);
+    return d;
+  }
+  // The progress callback counts members (EEMD) or members x stages; the bar's total is an
+  // upper bound for the latter (the automatic IMF count).
+  std::size_t stages = 1;
+  for (std::size_t m = x.size(); m > 3; m >>= 1) ++stages;
+  const std::size_t total = kind == Kind::eemd ? a.ensemble : a.ensemble * stages;
+  io::Progress bar(a.method, total, io::Progress::wanted(g.quiet));
+  hht::EnsembleOptions o{
+      .emd = eo,
+      .ensemble_size = a.ensemble,
+      .noise_strength = a.noise,
+      .seed = a.seed,
+      .threads = a.threads,
+      .progress = [&bar](std::size_t done, std::size_t) { bar.update(done); },
+      .mask = a.mask.empty() ? std::nullopt : std::optional(mask_options(a, fs, rpm))};
+  hht::Decomposition d = kind == Kind::eemd      ? hht::eemd(x, o)
+                         : kind == Kind::ceemdan ? hht::ceemdan(x, o)
+                                                 : hht::iceemdan(x, o);
+  bar.finish();
+  warn_if_suspect(d, g);
+  return d;
+}
+
+hht::InstantaneousOptions instantaneous_options(const SpectrumArgs& a, double fs) {
+  hht::InstantaneousOptions o;
+  try {
+    o.method = hht::parse_frequency_method(a.if_method);
+  } catch (const std::invalid_argument&) {
+    throw InputError(fmt::format("--if '{}': use analytic, nht, dq or gzc", a.if_method));
+  }
+  o.sample_rate = fs;
+  return o;
+}
+
+hht::HilbertSpectrumOptions spectrum_options(const SpectrumArgs& a, std::size_t n) {
+  hht::HilbertSpectrumOptions o;
+  o.grid = {a.fmin, a.fmax, a.bins, a.log ? hht::FrequencyScale::log : hht::FrequencyScale::linear};
+  if (a.log && a.fmin <= 0.0) throw InputError("--log needs --fmin above 0 Hz");
+  o.value = pick<hht::SpectrumValue>(
+      "--value", a.value,
+      {{"energy", hht::SpectrumValue::energy}, {"amplitude", hht::SpectrumValue::amplitude}});
+  o.decimation = a.decimate > 0 ? a.decimate : std::max<std::size_t>(1, (n + 1999) / 2000);
+  o.exclude = a.keep_unreliable ? std::uint8_t{0} : hht::kUnreliable;
+  o.spread = a.spread;
+  return o;
+}
+
+HhtRun run_hht(const io::Channel& ch, const EmdArgs& e, const SpectrumArgs& s, const Globals& g,
+               std::span<const double> rpm) {
+  const auto io = instantaneous_options(s, ch.sample_rate);
+  const auto so = spectrum_options(s, ch.samples.size());
+  if (so.grid.fmax != 0.0 && so.grid.fmax <= so.grid.fmin) {
+    throw InputError(fmt::format("--fmax {} must be above --fmin {}", so.grid.fmax, so.grid.fmin));
+  }
+  HhtRun r;
+  r.decomposition = decompose(ch.samples, e, g, ch.sample_rate, rpm);
+  r.instantaneous = hht::instantaneous(r.decomposition, io);
+  r.spectrum = hht::hilbert_spectrum(r.instantaneous, so);
+  return r;
+}
+
+}  // namespace sift::cli

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The option groups of the EMD/HHT pipeline, shared by every command that decomposes a signal
+// (sift hht, marginal, dominant; sift emd can adopt them): the decomposition (method, preset,
+// stop rule, spline, boundary, ensemble) and the Hilbert spectrum (--if, the frequency grid,
+// decimation).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "pipeline/globals.hpp"
+#include "pipeline/inputs.hpp"
+#include "sift/hht/decomposition.hpp"
+#include "sift/hht/instantaneous.hpp"
+#include "sift/hht/options.hpp"
+#include "sift/hht/spectrum.hpp"
+#include "sift/io/signal.hpp"
+
+namespace sift::cli {
+
+/// What `sift emd` takes: --method (or another name), --preset, --max-imfs, --stop,
+/// --spline, --boundary, --ensemble, --noise, --seed, --threads.
+struct EmdArgs {
+  std::string method = "emd";  ///< emd | eemd | ceemdan | iceemdan
+  std::string preset = "default";
+  std::optional<std::size_t> max_imfs;
+  std::optional<unsigned> max_siftings;
+  std::string stop;    ///< fixed:N | snumber:S | fixh:S | sd:T | rilling:T1,T2,A | pyemd:T; empty =
+                       ///< the preset's
+  std::string spline;  ///< not-a-knot | natural | pchip | akima; empty = the preset's
+  std::string boundary;  ///< mirror | linear | none | antisymmetric; empty = the preset's
+  std::string mask;      ///< empty: no masks; "zc": automatic (emd 0.4); "F1,F2,...": Hz per IMF;
+                         ///< "orders:O1,O2,...": masks that follow engine orders (needs rpm)
+  std::size_t mask_phases = 4;
+  double mask_amplitude = 1.0;
+  std::size_t mask_refinements = 2;
+  std::string mask_rule;   ///< emd | adaptive; empty: emd with --preset emd, adaptive otherwise
+  std::string rpm_column;  ///< shaft speed column (of IN, or of rpm_file) for order masks
+  std::string rpm_file;    ///< another file holding the rpm column (same samples as IN)
+  std::size_t ensemble = 100;
+  double noise = 0.2;
+  std::uint64_t seed = 0;
+  std::size_t threads = 1;
+};
+
+/// The EMD options the arguments select (preset, then overrides), validated; InputError on a
+/// malformed value.
+[[nodiscard]] hht::EmdOptions emd_options(const EmdArgs& a);
+/// One warning line each (unless quiet) when the energy leak exceeds 1.5 or IMFs hit the
+/// sifting cap, saying what to try.
+void warn_if_suspect(const hht::Decomposition& d, const Globals& g);
+/// Decomposes x with the chosen method (warn_if_suspect on the result); ensembles draw a
+/// progress bar unless quiet. `rpm` (one value per sample of x) is the shaft speed that
+/// order masks (--mask orders:...) follow.
+[[nodiscard]] hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a,
+                                           const Globals& g, double fs = 1.0,
+                                           std::span<const double> rpm = {});
+
+/// Whether the arguments ask for order-tracked masks (and so for a shaft speed).
+[[nodiscard]] bool wants_rpm(const EmdArgs& a) noexcept;
+/// The shaft speed order masks follow, one value per sample of ch: --rpm-column of --rpm-file,
+/// or of the input signal itself; empty when no order masks are asked for. InputError when the
+/// column is missing, does not match ch's samples and rate, or is not finite.
+[[nodiscard]] std::vector<double> mask_rpm(const EmdArgs& a, const io::Signal& sig,
+                                           const io::Channel& ch);
+/// The --rpm-column (of --rpm-file or of the input signal), checked as for mask_rpm.
+[[nodiscard]] std::vector<double> shaft_speed(const EmdArgs& a, const io::Signal& sig,
+                                              const io::Channel& ch);
+/// The input channel and, when order masks need it, the shaft speed beside it.
+struct DecompositionInput {
+  io::Channel channel;
+  std::vector<double> rpm;
+};
+[[nodiscard]] DecompositionInput load_decomposition_input(const InputArgs& in, const EmdArgs& a);
+
+/// --if, --bins, --fmin, --fmax, --log, --value, --decimate, --keep-unreliable.
+struct SpectrumArgs {
+  std::string if_method = "analytic";
+  std::size_t bins = 256;
+  double fmin = 0.0;
+  double fmax = 0.0;  ///< 0 = fs / 2
+  bool log = false;
+  std::string value = "energy";
+  std::size_t decimate = 0;  ///< 0 = automatic: about 2000 time steps
+  bool keep_unreliable = false;
+  bool spread = false;  ///< spread each sample over the bins its IF passes to the next
+};
+[[nodiscard]] hht::InstantaneousOptions instantaneous_options(const SpectrumArgs& a, double fs);
+/// The spectrum options for n samples (resolves the automatic decimation).
+[[nodiscard]] hht::HilbertSpectrumOptions spectrum_options(const SpectrumArgs& a, std::size_t n);
+
+/// A channel through the whole pipeline: decomposition, instantaneous attributes, spectrum.
+struct HhtRun {
+  hht::Decomposition decomposition;
+  hht::Instantaneous instantaneous;
+  hht::HilbertSpectrum spectrum;
+};
+[[nodiscard]] HhtRun run_hht(const io::Channel& ch, const EmdArgs& e, const SpectrumArgs& s,
+                             const Globals& g, std::span<const double> rpm = {});
+
+}  // namespace sift::cli

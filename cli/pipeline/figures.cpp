@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "pipeline/figures.hpp"
+
+#include <fmt/core.h>
+
+#include "pipeline/errors.hpp"
+#include "sift/io/writers.hpp"
+#include "sift/plot/colormap.hpp"
+#include "sift/plot/render.hpp"
+
+namespace sift::cli {
+
+void check_plot_outputs(const PlotArgs& a) {
+  (void)plot::parse_colormap(a.cmap);  // a bad name fails now, not after the computation
+  if (!a.png.empty()) io::check_writable(a.png);
+  if (!a.svg.empty()) io::check_writable(a.svg);
+}
+
+void write_plot(const plot::Figure& fig, const PlotArgs& a) {
+  if (!a.png.empty()) plot::render_png(fig, a.png, a.width, a.height);
+  if (!a.svg.empty()) {
+    plot::render_svg(fig, a.svg, static_cast<double>(a.width), static_cast<double>(a.height));
+  }
+}
+
+plot::Heatmap time_frequency_map(const fft::RowMatrix<double>& frames_by_bins,
+                                 std::vector<double> times, std::vector<double> freqs,
+                                 plot::ZScale scale, const PlotArgs& a, std::string label) {
+  plot::Heatmap h;
+  h.x = std::move(times);
+  h.y = std::move(freqs);
+  h.z = frames_by_bins.transpose();
+  h.color.map = plot::parse_colormap(a.cmap);
+  h.color.scale = scale;
+  h.color.db_range = a.db_range;
+  h.color.label = std::move(label);
+  return h;
+}
+
+plot::Panel time_frequency_panel(plot::Heatmap map, std::string title, bool log_frequency) {
+  plot::Panel p;
+  p.title = std::move(title);
+  p.x.label = "time (s)";
+  p.y.label = "frequency (Hz)";
+  if (log_frequency) p.y.scale = plot::AxisScale::log;
+  p.heatmap = std::move(map);
+  return p;
+}
+
+plot::Figure trace_stack(const io::Table& t, std::string title, std::size_t max_panels) {
+  if (t.columns.size() < 2) throw InputError("nothing to draw: the result has no value column");
+  std::vector<plot::Panel> panels;
+  const std::size_t n = std::min(t.columns.size() - 1, max_panels);
+  for (std::size_t c = 1; c <= n; ++c) {
+    plot::Panel p;
+    p.x.label = t.names.front() == "time_s" ? "time (s)" : t.names.front();
+    p.y.label = t.names[c];
+    p.lines.push_back({.x = t.columns.front(), .y = t.columns[c]});
+    p.legend = false;
+    panels.push_back(std::move(p));
+  }
+  return plot::stacked(std::move(panels), std::move(title));
+}
+
+}  // namespace sift::cli

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "pipeline/inputs.hpp"
+
+#include <fmt/core.h>
+
+#include <charconv>
+#include <cmath>
+
+#include "pipeline/errors.hpp"
+
+namespace sift::cli {
+
+io::Channel load_input(const InputArgs& args) {
+  io::ReadOptions ro;
+  ro.sample_rate = args.sample_rate;
+  ro.allow_nonfinite = args.allow_nonfinite;
+  return io::select_channel(io::read_signal(args.path, ro), args.channel);
+}
+
+Band parse_band(const std::string& text, const std::string& option) {
+  const auto colon = text.find(':');
+  auto bad = [&](const std::string& why) {
+    return InputError(
+        fmt::format("{} '{}': {}; write LO:HI in Hz, e.g. 20:500 (either side may "
+                    "be empty)",
+                    option, text, why));
+  };
+  if (colon == std::string::npos) throw bad("no ':'");
+  auto parse_side = [&](std::string_view s, double fallback) {
+    if (s.empty()) return fallback;
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v) || v < 0.0) {
+      throw bad(fmt::format("'{}' is not a frequency", s));
+    }
+    return v;
+  };
+  const std::string_view sv(text);
+  Band b;
+  b.lo = parse_side(sv.substr(0, colon), 0.0);
+  b.hi = parse_side(sv.substr(colon + 1), 0.0);
+  if (b.hi != 0.0 && b.hi <= b.lo) throw bad("LO must be below HI");
+  return b;
+}
+
+std::vector<ListedNumber> parse_number_list(
+    std::string_view list, const std::function<bool(double)>& ok,
+    const std::function<InputError(std::string_view item)>& bad) {
+  std::vector<ListedNumber> out;
+  while (true) {
+    const auto comma = list.find(',');
+    const std::string_view item = list.substr(0, comma);
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() ||
+        !std::isfinite(v) || !ok(v)) {
+      throw bad(item);
+    }
+    out.push_back({item, v});
+    if (comma == std::string_view::npos) return out;
+    list.remove_prefix(comma + 1);
+  }
+}
+
+}  // namespace sift::cli

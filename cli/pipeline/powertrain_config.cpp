@@ -1,0 +1,489 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "pipeline/powertrain_config.hpp"
+
+#include <fmt/core.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "pipeline/errors.hpp"
+#include "sift/io/paths.hpp"
+
+namespace sift::cli {
+
+namespace {
+
+using nlohmann::json;
+namespace dct = sim::dct;
+
+/// Allowed range of a number.
+enum class Range { positive, non_negative, finite, unit_interval, slope };
+
+const char* type_name(const json& j) {
+  if (j.is_boolean()) return "a boolean";
+  if (j.is_number()) return "a number";
+  if (j.is_string()) return "a string";
+  if (j.is_array()) return "an array";
+  if (j.is_object()) return "an object";
+  return "null";
+}
+
+/// Walks one document, remembering the file name for the messages.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& problem) const {
+    throw InputError(fmt::format("{}: {}: {}", file_, path, problem));
+  }
+
+  /// Checks that j is an object whose keys are all in `allowed` ("_comment" always is).
+  void object(const json& j, const std::string& path,
+              std::initializer_list<const char*> allowed) const {
+    if (!j.is_object()) fail(path, fmt::format("expected an object, got {}", type_name(j)));
+    for (const auto& item : j.items()) {
+      const std::string& key = item.key();
+      if (key == "_comment") continue;
+      bool known = false;
+      for (const char* a : allowed) known = known || key == a;
+      if (!known) {
+        std::string list;
+        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(join(path, key), fmt::format("unknown key (expected one of: {})", list));
+      }
+    }
+  }
+
+  [[nodiscard]] double number(const json& j, const std::string& path, Range r) const {
+    if (!j.is_number()) fail(path, fmt::format("expected a number, got {}", type_name(j)));
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(path, "must be finite");
+    switch (r) {
+      case Range::positive:
+        if (!(v > 0.0)) fail(path, fmt::format("must be > 0, got {}", v));
+        break;
+      case Range::non_negative:
+        if (!(v >= 0.0)) fail(path, fmt::format("must be >= 0, got {}", v));
+        break;
+      case Range::unit_interval:
+        if (!(v >= 0.0 && v < 1.0)) fail(path, fmt::format("must be in [0, 1), got {}", v));
+        break;
+      case Range::slope:
+        if (!(std::abs(v) < 0.5 * std::numbers::pi)) {
+          fail(path, fmt::format("must be in (-pi/2, pi/2) rad, got {}", v));
+        }
+        break;
+      case Range::finite:
+        break;
+    }
+    return v;
+  }
+
+  /// obj[key] into `out` when present.
+  void field(const json& obj, const std::string& path, const char* key, double& out,
+             Range r) const {
+    const auto it = obj.find(key);
+    if (it != obj.end()) out = number(*it, join(path, key), r);
+  }
+
+  void field(const json& obj, const std::string& path, const char* key, int& out,
+             int minimum) const {
+    const auto it = obj.find(key);
+    if (it == obj.end()) return;
+    const std::string p = join(path, key);
+    if (!it->is_number_integer()) {
+      fail(p, fmt::format("expected an integer, got {}",
+                          it->is_number() ? "a fraction" : type_name(*it)));
+    }
+    const auto v = it->get<long long>();
+    if (v < minimum || v > 1000000) fail(p, fmt::format("must be >= {}, got {}", minimum, v));
+    out = static_cast<int>(v);
+  }
+
+  void field(const json& obj, const std::string& path, const char* key, std::string& out) const {
+    const auto it = obj.find(key);
+    if (it == obj.end()) return;
+    if (!it->is_string()) {
+      fail(join(path, key), fmt::format("expected a string, got {}", type_name(*it)));
+    }
+    out = it->get<std::string>();
+  }
+
+  [[nodiscard]] const json* array(const json& obj, const std::string& path, const char* key) const {
+    const auto it = obj.find(key);
+    if (it == obj.end()) return nullptr;
+    if (!it->is_array()) {
+      fail(join(path, key), fmt::format("expected an array, got {}", type_name(*it)));
+    }
+    return &*it;
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  static std::string index(const std::string& path, std::size_t i) {
+    return fmt::format("{}[{}]", path, i);
+  }
+
+ private:
+  std::string file_;
+};
+
+void read_engine(const Reader& rd, const json& j, sim::EngineTorque& e) {
+  const std::string path = "engine";
+  rd.object(j, path, {"mean_torque", "harmonics", "excitation"});
+  rd.field(j, path, "mean_torque", e.mean, Range::finite);
+  if (const json* hs = rd.array(j, path, "harmonics")) {
+    e.harmonics.clear();
+    for (std::size_t i = 0; i < hs->size(); ++i) {
+      const std::string hp = Reader::index(path + ".harmonics", i);
+      const json& h = (*hs)[i];
+      rd.object(h, hp, {"order", "amplitude"});
+      if (!h.contains("order") || !h.contains("amplitude")) {
+        rd.fail(hp, "needs both 'order' and 'amplitude'");
+      }
+      sim::Harmonic harmonic;
+      rd.field(h, hp, "order", harmonic.order, Range::positive);
+      rd.field(h, hp, "amplitude", harmonic.amplitude, Range::non_negative);
+      e.harmonics.push_back(harmonic);
+    }
+  }
+  std::string phase;
+  rd.field(j, path, "excitation", phase);
+  if (phase == "physical") {
+    e.phase = sim::ExcitationPhase::physical;
+  } else if (phase == "paper_literal" || phase == "paper-literal") {
+    e.phase = sim::ExcitationPhase::paper_literal;
+  } else if (!phase.empty()) {
+    rd.fail(path + ".excitation", fmt::format("'{}' is not physical or paper_literal", phase));
+  }
+}
+
+void read_absorber(const Reader& rd, const json& j, sim::Absorber& a) {
+  const std::string path = "absorber";
+  rd.object(j, path, {"name", "node", "inertia", "damping", "tuning"});
+  rd.field(j, path, "name", a.name);
+  if (a.name.empty()) rd.fail(path + ".name", "must not be empty");
+  rd.field(j, path, "node", a.node);
+  rd.field(j, path, "inertia", a.inertia, Range::positive);
+  rd.field(j, path, "damping", a.damping, Range::non_negative);
+  const auto it = j.find("tuning");
+  if (it == j.end()) return;
+  const std::string tp = path + ".tuning";
+  auto& t = a.tuning;
+  rd.object(*it, tp, {"scheme", "frequency", "order", "rpm_low", "rpm_high", "table"});
+  std::string scheme;
+  rd.field(*it, tp, "scheme", scheme);
+  if (scheme == "fixed") {
+    t.scheme = sim::TuningScheme::fixed;
+  } else if (scheme == "follow") {
+    t.scheme = sim::TuningScheme::follow;
+  } else if (scheme == "modified") {
+    t.scheme = sim::TuningScheme::modified;
+  } else if (scheme == "table") {
+    t.scheme = sim::TuningScheme::table;
+  } else if (!scheme.empty()) {
+    rd.fail(tp + ".scheme", fmt::format("'{}' is not fixed, follow, modified or table", scheme));
+  }
+  rd.field(*it, tp, "frequency", t.frequency, Range::positive);
+  rd.field(*it, tp, "order", t.order, Range::positive);
+  rd.field(*it, tp, "rpm_low", t.rpm_low, Range::positive);
+  rd.field(*it, tp, "rpm_high", t.rpm_high, Range::positive);
+  if (const json* tab = rd.array(*it, tp, "table")) {
+    t.table.clear();
+    for (std::size_t i = 0; i < tab->size(); ++i) {
+      const std::string rp = Reader::index(tp + ".table", i);
+      const json& row = (*tab)[i];
+      if (!row.is_array() || row.size() != 2) rd.fail(rp, "expected [rpm, Hz]");
+      t.table.emplace_back(rd.number(row[0], rp + "[0]", Range::positive),
+                           rd.number(row[1], rp + "[1]", Range::positive));
+    }
+  }
+  try {
+    t.validate();
+  } catch (const std::invalid_argument& e) {
+    rd.fail(tp, e.what());
+  }
+}
+
+}  // namespace
+
+sim::dct::Parameters load_powertrain(const std::string& config) {
+  return config.empty() ? sim::dct::Parameters{} : read_powertrain_config(config);
+}
+
+std::string powertrain_source(const std::string& config) {
+  return config.empty() ? std::string("built-in (Table 1-3)") : config;
+}
+
+dct::Parameters parse_powertrain_config(const std::string& text, const std::string& name) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON: {}", name, e.what()));
+  }
+  const Reader rd(name);
+  dct::Parameters p;
+  if (!doc.is_object()) rd.fail("(top level)", "expected an object");
+  rd.object(doc, "",
+            {"inertias", "stiffnesses", "dampings", "gears", "road_load", "engine", "clutch",
+             "absorber"});
+  if (const auto it = doc.find("inertias"); it != doc.end()) {
+    rd.object(*it, "inertias", {"J1", "J2", "J3A", "J3B", "J4", "J5A", "J5B", "J5C", "J6"});
+    const std::pair<const char*, double*> fields[] = {
+        {"J1", &p.J1},   {"J2", &p.J2},   {"J3A", &p.J3A}, {"J3B", &p.J3B}, {"J4", &p.J4},
+        {"J5A", &p.J5A}, {"J5B", &p.J5B}, {"J5C", &p.J5C}, {"J6", &p.J6}};
+    for (const auto& [key, dst] : fields) rd.field(*it, "inertias", key, *dst, Range::positive);
+  }
+  if (const auto it = doc.find("stiffnesses"); it != doc.end()) {
+    rd.object(*it, "stiffnesses", {"K1", "K2", "K3", "K4", "K5"});
+    const std::pair<const char*, double*> fields[] = {
+        {"K1", &p.K1}, {"K2", &p.K2}, {"K3", &p.K3}, {"K4", &p.K4}, {"K5", &p.K5}};
+    for (const auto& [key, dst] : fields) rd.field(*it, "stiffnesses", key, *dst, Range::positive);
+  }
+  if (const auto it = doc.find("dampings"); it != doc.end()) {
+    rd.object(*it, "dampings", {"C1", "C2"});
+    rd.field(*it, "dampings", "C1", p.C1, Range::non_negative);
+    rd.field(*it, "dampings", "C2", p.C2, Range::non_negative);
+  }
+  if (const json* gears = rd.array(doc, "", "gears")) {
+    if (gears->empty()) rd.fail("gears", "must list at least one gear");
+    p.gears.clear();
+    for (std::size_t g = 0; g < gears->size(); ++g) {
+      const std::string gp = Reader::index("gears", g);
+      const json& r = (*gears)[g];
+      rd.object(r, gp, {"i1", "i2", "i3"});
+      for (const char* key : {"i1", "i2", "i3"}) {
+        if (!r.contains(key)) rd.fail(Reader::join(gp, key), "missing");
+      }
+      dct::GearRatios ratios;
+      rd.field(r, gp, "i1", ratios.i1, Range::positive);
+      rd.field(r, gp, "i2", ratios.i2, Range::positive);
+      rd.field(r, gp, "i3", ratios.i3, Range::positive);
+      p.gears.push_back(ratios);
+    }
+  }
+  if (const auto it = doc.find("road_load"); it != doc.end()) {
+    const std::string path = "road_load";
+    auto& r = p.road;
+    rd.object(*it, path,
+              {"rolling_coefficient", "vehicle_mass", "gravity", "slope", "drag_coefficient",
+               "air_density", "frontal_area", "rolling_radius"});
+    rd.field(*it, path, "rolling_coefficient", r.rolling_coefficient, Range::unit_interval);
+    rd.field(*it, path, "vehicle_mass", r.vehicle_mass, Range::positive);
+    rd.field(*it, path, "gravity", r.gravity, Range::positive);
+    rd.field(*it, path, "slope", r.slope, Range::slope);
+    rd.field(*it, path, "drag_coefficient", r.drag_coefficient, Range::non_negative);
+    rd.field(*it, path, "air_density", r.air_density, Range::non_negative);
+    rd.field(*it, path, "frontal_area", r.frontal_area, Range::non_negative);
+    rd.field(*it, path, "rolling_radius", r.rolling_radius, Range::positive);
+  }
+  if (const auto it = doc.find("engine"); it != doc.end()) read_engine(rd, *it, p.engine);
+  if (const auto it = doc.find("clutch"); it != doc.end()) {
+    const std::string path = "clutch";
+    auto& c = p.clutch;
+    rd.object(*it, path,
+              {"friction_coefficient", "area", "mean_radius", "surfaces", "hub_inertia",
+               "pressure_full", "pressure_fill", "torque_phase", "inertia_phase", "apply_ramp"});
+    rd.field(*it, path, "friction_coefficient", c.friction_coefficient, Range::positive);
+    rd.field(*it, path, "area", c.area, Range::positive);
+    rd.field(*it, path, "mean_radius", c.mean_radius, Range::positive);
+    rd.field(*it, path, "surfaces", c.surfaces, 1);
+    rd.field(*it, path, "hub_inertia", c.hub_inertia, Range::positive);
+    rd.field(*it, path, "pressure_full", c.pressure_full, Range::positive);
+    rd.field(*it, path, "pressure_fill", c.pressure_fill, Range::non_negative);
+    rd.field(*it, path, "torque_phase", c.torque_phase, Range::positive);
+    rd.field(*it, path, "inertia_phase", c.inertia_phase, Range::positive);
+    rd.field(*it, path, "apply_ramp", c.apply_ramp, Range::positive);
+  }
+  if (const auto it = doc.find("absorber"); it != doc.end()) read_absorber(rd, *it, p.absorber);
+  try {
+    p.validate();  // anything the field checks above cannot see
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{}: {}", name, e.what()));
+  }
+  return p;
+}
+
+dct::Parameters read_powertrain_config(const std::string& path) {
+  io::check_readable(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot open", path));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_powertrain_config(ss.str(), path);
+}
+
+json powertrain_to_json(const dct::Parameters& p) {
+  json gears = json::array();
+  for (const auto& g : p.gears) gears.push_back({{"i1", g.i1}, {"i2", g.i2}, {"i3", g.i3}});
+  json harmonics = json::array();
+  for (const auto& h : p.engine.harmonics) {
+    harmonics.push_back({{"order", h.order}, {"amplitude", h.amplitude}});
+  }
+  const auto& r = p.road;
+  const auto& c = p.clutch;
+  const auto& t = p.absorber.tuning;
+  const char* scheme = t.scheme == sim::TuningScheme::fixed      ? "fixed"
+                       : t.scheme == sim::TuningScheme::follow   ? "follow"
+                       : t.scheme == sim::TuningScheme::modified ? "modified"
+                                                                 : "table";
+  json table = json::array();
+  for (const auto& [rpm, hz] : t.table) table.push_back({rpm, hz});
+  return {{"inertias",
+           {{"J1", p.J1},
+            {"J2", p.J2},
+            {"J3A", p.J3A},
+            {"J3B", p.J3B},
+            {"J4", p.J4},
+            {"J5A", p.J5A},
+            {"J5B", p.J5B},
+            {"J5C", p.J5C},
+            {"J6", p.J6}}},
+          {"stiffnesses", {{"K1", p.K1}, {"K2", p.K2}, {"K3", p.K3}, {"K4", p.K4}, {"K5", p.K5}}},
+          {"dampings", {{"C1", p.C1}, {"C2", p.C2}}},
+          {"gears", gears},
+          {"road_load",
+           {{"rolling_coefficient", r.rolling_coefficient},
+            {"vehicle_mass", r.vehicle_mass},
+            {"gravity", r.gravity},
+            {"slope", r.slope},
+            {"drag_coefficient", r.drag_coefficient},
+            {"air_density", r.air_density},
+            {"frontal_area", r.frontal_area},
+            {"rolling_radius", r.rolling_radius}}},
+          {"engine",
+           {{"mean_torque", p.engine.mean},
+            {"harmonics", harmonics},
+            {"excitation",
+             p.engine.phase == sim::ExcitationPhase::physical ? "physical" : "paper_literal"}}},
+          {"clutch",
+           {{"friction_coefficient", c.friction_coefficient},
+            {"area", c.area},
+            {"mean_radius", c.mean_radius},
+            {"surfaces", c.surfaces},
+            {"hub_inertia", c.hub_inertia},
+            {"pressure_full", c.pressure_full},
+            {"pressure_fill", c.pressure_fill},
+            {"torque_phase", c.torque_phase},
+            {"inertia_phase", c.inertia_phase},
+            {"apply_ramp", c.apply_ramp}}},
+          {"absorber",
+           {{"name", p.absorber.name},
+            {"node", p.absorber.node},
+            {"inertia", p.absorber.inertia},
+            {"damping", p.absorber.damping},
+            {"tuning",
+             {{"scheme", scheme},
+              {"frequency", t.frequency},
+              {"order", t.order},
+              {"rpm_low", t.rpm_low},
+              {"rpm_high", t.rpm_high},
+              {"table", table}}}}}};
+}
+
+sim::InertiaVariant variant_of(const std::string& name) {
+  if (name == "consistent") return sim::InertiaVariant::consistent;
+  if (name == "paper") return sim::InertiaVariant::paper;
+  throw InputError(fmt::format("--variant '{}': use consistent or paper", name));
+}
+
+const char* variant_name(sim::InertiaVariant v) noexcept {
+  return v == sim::InertiaVariant::paper ? "paper" : "consistent";
+}
+
+std::vector<int> parse_gears(const std::string& text, const dct::Parameters& p,
+                             const std::string& option) {
+  const int count = static_cast<int>(p.gears.size());
+  std::vector<int> out;
+  if (text == "all") {
+    for (int g = 1; g <= count; ++g) out.push_back(g);
+    return out;
+  }
+  int g = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), g);
+  if (ec != std::errc() || ptr != text.data() + text.size() || g < 1 || g > count) {
+    throw InputError(
+        fmt::format("{} '{}': give a gear from 1 to {} or 'all'", option, text, count));
+  }
+  out.push_back(g);
+  return out;
+}
+
+void apply_absorber(const AbsorberArgs& args, dct::Parameters& p, double rpm_low, double rpm_high) {
+  auto& a = p.absorber;
+  auto& t = a.tuning;
+  if (args.scheme == "off") {
+    a.node.clear();
+    return;
+  }
+  if (!args.node.empty()) a.node = args.node;
+  if (a.node.empty() && (!args.scheme.empty() || args.order > 0.0 || args.frequency > 0.0)) {
+    throw InputError(
+        "--scheme/--order/--freq need --absorber NODE (or an absorber node in the "
+        "configuration)");
+  }
+  if (args.scheme == "fixed") t.scheme = sim::TuningScheme::fixed;
+  if (args.scheme == "follow") t.scheme = sim::TuningScheme::follow;
+  if (args.scheme == "modified") t.scheme = sim::TuningScheme::modified;
+  if (args.scheme == "table") t.scheme = sim::TuningScheme::table;
+  if (args.order > 0.0) t.order = args.order;
+  if (args.frequency > 0.0) t.frequency = args.frequency;
+  if (!args.node.empty() && args.scheme.empty() && args.frequency > 0.0) {
+    t.scheme = sim::TuningScheme::fixed;
+  }
+  if (rpm_low > 0.0 && rpm_high > rpm_low) {
+    t.rpm_low = rpm_low;
+    t.rpm_high = rpm_high;
+  }
+  try {
+    t.validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("absorber: {}", e.what()));
+  }
+}
+
+RpmRange parse_rpm(const std::string& text, const std::string& option) {
+  const auto value = [&](std::string_view s) {
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v) ||
+        !(v > 0.0)) {
+      throw InputError(
+          fmt::format("{} '{}': '{}' is not a speed in rpm (> 0); write R or "
+                      "FROM:TO, e.g. 1500:4500",
+                      option, text, s));
+    }
+    return v;
+  };
+  const std::string_view sv(text);
+  const auto colon = sv.find(':');
+  RpmRange r;
+  if (colon == std::string_view::npos) {
+    r.from = r.to = value(sv);
+  } else {
+    r.from = value(sv.substr(0, colon));
+    r.to = value(sv.substr(colon + 1));
+    r.ramp = true;
+  }
+  return r;
+}
+
+sim::Coordinate parse_coordinate(const std::string& text) {
+  const auto dash = text.find('-');
+  sim::Coordinate c;
+  c.a = text.substr(0, dash);
+  if (dash != std::string::npos) c.b = text.substr(dash + 1);
+  if (c.a.empty() || (dash != std::string::npos && c.b.empty())) {
+    throw InputError(fmt::format("coordinate '{}': write NODE or NODE-NODE, e.g. J2-J1", text));
+  }
+  return c;
+}
+
+}  // namespace sift::cli
