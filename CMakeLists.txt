@@ -12,6 +12,16 @@ option(SIFT_BUILD_CLI "Build the sift command-line program" ${PROJECT_IS_TOP_LEV
 option(SIFT_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(SIFT_WERROR "Treat compiler warnings as errors" OFF)
 option(SIFT_INSTALL "Generate install and export rules" ${PROJECT_IS_TOP_LEVEL})
+option(SIFT_CCACHE "Compile through ccache when it is installed" ${PROJECT_IS_TOP_LEVEL})
+
+# ccache keeps its cache outside the build tree (~/.cache/ccache), so that a fresh clone (CI)
+# recompiles only what changed since the last build of any clone.
+if(SIFT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(SIFT_CCACHE_PROGRAM ccache)
+  if(SIFT_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${SIFT_CCACHE_PROGRAM})
+  endif()
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

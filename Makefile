@@ -48,14 +48,20 @@ format-check:
 fuzz: deps
 	cmake --preset fuzz $(CMAKE_ARGS)
 	cmake --build --preset fuzz -j $(JOBS) --target fuzz_csv fuzz_audio fuzz_npy
-	@for f in csv audio npy; do \
+	@# The three readers are fuzzed at once (FUZZ_SECONDS each, side by side on the cores).
+	@pids=""; for f in csv audio npy; do \
 	  work=build/fuzz/corpus-$$f; rm -rf $$work; mkdir -p $$work; \
 	  echo "fuzz: $$f for $(FUZZ_SECONDS) s"; \
 	  build/fuzz/tests/fuzz/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
 	    -rss_limit_mb=2048 -seed=1 -print_final_stats=1 -artifact_prefix=build/fuzz/ $$work tests/fuzz/corpus/$$f \
-	    2> build/fuzz/fuzz_$$f.log || { tail -50 build/fuzz/fuzz_$$f.log; exit 1; }; \
-	  grep -E "^stat::number_of_executed_units|Done" build/fuzz/fuzz_$$f.log | tail -2; \
-	done
+	    2> build/fuzz/fuzz_$$f.log & pids="$$pids $$!"; \
+	done; \
+	failed=0; for p in $$pids; do wait $$p || failed=1; done; \
+	for f in csv audio npy; do \
+	  if grep -qE "ERROR: libFuzzer|ERROR: AddressSanitizer|runtime error|SUMMARY: " build/fuzz/fuzz_$$f.log; then \
+	    failed=1; tail -50 build/fuzz/fuzz_$$f.log; fi; \
+	  echo "fuzz $$f: $$(grep -E '^stat::number_of_executed_units' build/fuzz/fuzz_$$f.log)"; \
+	done; exit $$failed
 
 bench: build
 	$(SIFT) bench stft
