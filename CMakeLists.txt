@@ -19,7 +19,9 @@ option(SIFT_CCACHE "Compile through ccache when it is installed" ${PROJECT_IS_TO
 if(SIFT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(SIFT_CCACHE_PROGRAM ccache)
   if(SIFT_CCACHE_PROGRAM)
-    set(CMAKE_CXX_COMPILER_LAUNCHER ${SIFT_CCACHE_PROGRAM})
+    # base_dir and no hash of the working directory: two clones in different folders share hits.
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+                                    CCACHE_NOHASHDIR=1 ${SIFT_CCACHE_PROGRAM})
   endif()
 endif()
 
