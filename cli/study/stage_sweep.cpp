@@ -6,8 +6,13 @@
 // n·(θ̇ + t·θ̈) grows with the absolute time t and so with the gear's place in the sequence.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "pipeline/errors.hpp"
 #include "sift/sim/dct.hpp"
@@ -40,25 +45,39 @@ std::string band_text(std::pair<double, double> b) {
   return num(b.first, 0) + "–" + num(b.second, 0);
 }
 
-}  // namespace
+/// Every gear's sweep, physical and paper-literal, analysed (the compute part of the stage).
+struct Sweeps {
+  int gears = 0;
+  double T = 0.0;   ///< s per gear
+  double fs = 0.0;  ///< output rate, Hz
+  Grid grid;
+  std::vector<GearRun> runs;  ///< physical gears 1..n, then paper-literal gears 1..n
+  io::Table speed;            ///< Fig. 13's engine speed and ratios (every 40th sample)
+  [[nodiscard]] const GearRun& physical(int gear) const {
+    return runs[static_cast<std::size_t>(gear - 1)];
+  }
+  [[nodiscard]] const GearRun& literal(int gear) const {
+    return runs[static_cast<std::size_t>(gears + gear - 1)];
+  }
+};
 
-void sweep_stage(Context& c) {
+Sweeps run_sweeps(Context& c) {
   const sim::dct::Parameters& p = c.params();
-  const int gears = static_cast<int>(p.gears.size());
-  const double T = c.duration(30.0, 2.0);  // s per gear
-  const double fs = 4000.0;
-  const Grid grid{.fs = fs,
-                  .t0 = 0.0,
-                  .frame = 1024,
-                  .hop = 256,
-                  .fmax = 1800.0,
-                  .band_lo = 10.0,
-                  .band_hi = 1800.0};
-  const double w0 = kRpmFrom * std::numbers::pi / 30.0, w1 = kRpmTo * std::numbers::pi / 30.0;
-
-  std::vector<GearRun> runs;
-  io::Table speed{.names = {"time_s", "rpm", "gear", "i1", "i2", "i3"},
-                  .columns = std::vector<std::vector<double>>(6)};
+  Sweeps w;
+  w.gears = static_cast<int>(p.gears.size());
+  w.T = c.duration(30.0, 2.0);
+  w.fs = 4000.0;
+  w.grid = Grid{.fs = w.fs,
+                .t0 = 0.0,
+                .frame = 1024,
+                .hop = 256,
+                .fmax = 1800.0,
+                .band_lo = 10.0,
+                .band_hi = 1800.0};
+  const double T = w.T, fs = w.fs;
+  const int gears = w.gears;
+  w.speed = io::Table{.names = {"time_s", "rpm", "gear", "i1", "i2", "i3"},
+                      .columns = std::vector<std::vector<double>>(6)};
   const int total = 2 * gears;
   int done = 0;
   for (const bool literal : {false, true}) {
@@ -84,7 +103,7 @@ void sweep_stage(Context& c) {
                                        r.t.empty() ? 0.0 : r.t.back(), r.message));
       const sim::Channels ch = sim::channels(r);
       const std::vector<double> a = channel(ch, "accel_J2-accel_J1");
-      Grid g = grid;
+      Grid g = w.grid;
       g.t0 = t0;
       GearRun run{.gear = gear,
                   .literal = literal,
@@ -101,44 +120,73 @@ void sweep_stage(Context& c) {
         const std::vector<double> rpm = channel(ch, "rpm"), tt = channel(ch, "time_s");
         for (std::size_t i = 0; i < tt.size(); i += 40) {
           const double row[] = {tt[i], rpm[i], static_cast<double>(gear), gr.i1, gr.i2, gr.i3};
-          for (std::size_t k = 0; k < 6; ++k) speed.columns[k].push_back(row[k]);
+          for (std::size_t k = 0; k < 6; ++k) w.speed.columns[k].push_back(row[k]);
         }
       }
-      runs.push_back(std::move(run));
+      w.runs.push_back(std::move(run));
       ++done;
       c.progress(static_cast<double>(done) / total);
     }
   }
-  c.csv("fig13_engine_speed.csv", speed);
+  return w;
+}
 
-  // Tracks as CSV, and the bands.
+/// The five analyses whose bands stand beside Table 4, in the table's column order.
+constexpr std::array<const char*, 5> kAnalyses = {"physical, STFT", "physical, HHT",
+                                                  "paper-literal, STFT", "paper-literal, HHT",
+                                                  "paper-literal order 2, formula"};
+constexpr std::array<const char*, 5> kAnalysisKeys = {
+    "physical_stft", "physical_hht", "literal_stft", "literal_hht", "literal_order2_formula"};
+
+/// One gear's bands: Table 4's (when printed) and each analysis's, in kAnalyses order.
+struct GearBands {
+  int gear = 0;
+  std::optional<std::pair<double, double>> paper;
+  std::array<std::pair<double, double>, 5> bands;
+};
+
+std::vector<GearBands> bands_of(const Sweeps& w) {
+  const double w0 = kRpmFrom * std::numbers::pi / 30.0, w1 = kRpmTo * std::numbers::pi / 30.0;
+  std::vector<GearBands> out;
+  for (int gear = 1; gear <= w.gears; ++gear) {
+    const GearRun& ph = w.physical(gear);
+    const GearRun& li = w.literal(gear);
+    // The printed phase's order-2 frequency at the ends of gear g's sweep, from n(ω + t dω/dt).
+    const double t0 = (gear - 1) * w.T, rate = (w1 - w0) / w.T;
+    const double lit_lo = 2.0 * (w0 + t0 * rate) / (2 * std::numbers::pi);
+    const double lit_hi = 2.0 * (w1 + (t0 + w.T) * rate) / (2 * std::numbers::pi);
+    GearBands g{.gear = gear,
+                .paper = std::nullopt,
+                .bands = {band(ph.stft.track_f), band(ph.hht.track_f), band(li.stft.track_f),
+                          band(li.hht.track_f), std::pair{lit_lo, lit_hi}}};
+    if (gear <= 6) g.paper = std::pair{kTable4[gear - 1][0], kTable4[gear - 1][1]};
+    out.push_back(g);
+  }
+  return out;
+}
+
+/// Mean |difference| of each analysis's band ends from Table 4's, over every printed gear.
+std::array<double, 5> deviations_from_table4(const std::vector<GearBands>& bands) {
+  std::array<double, 5> dev{};
+  int count = 0;
+  for (const GearBands& g : bands) {
+    if (!g.paper) continue;
+    for (std::size_t k = 0; k < 5; ++k) {
+      dev[k] += std::abs(g.bands[k].first - g.paper->first);
+      dev[k] += std::abs(g.bands[k].second - g.paper->second);
+    }
+    count += 2;
+  }
+  for (double& d : dev) d /= std::max(count, 1);
+  return dev;
+}
+
+void write_tables(Context& c, const Sweeps& w) {
+  c.csv("fig13_engine_speed.csv", w.speed);
   io::Table tracks{.names = {"excitation", "gear", "method", "time_s", "freq_hz"},
                    .columns = std::vector<std::vector<double>>(5)};
-  std::vector<std::vector<std::string>> rows;
-  nlohmann::json jb = nlohmann::json::array();
-  for (int gear = 1; gear <= gears; ++gear) {
-    const GearRun& ph = runs[static_cast<std::size_t>(gear - 1)];
-    const GearRun& li = runs[static_cast<std::size_t>(gears + gear - 1)];
-    // The printed phase's order-2 frequency at the ends of gear g's sweep, from n(ω + t dω/dt).
-    const double t0 = (gear - 1) * T, rate = (w1 - w0) / T;
-    const double lit_lo = 2.0 * (w0 + t0 * rate) / (2 * std::numbers::pi);
-    const double lit_hi = 2.0 * (w1 + (t0 + T) * rate) / (2 * std::numbers::pi);
-    const auto b = [](const TimeFrequency& m) { return band(m.track_f); };
-    const std::vector<std::string> paper =
-        gear <= 6 ? std::vector<std::string>{num(kTable4[gear - 1][0], 0) + "–" +
-                                             num(kTable4[gear - 1][1], 0)}
-                  : std::vector<std::string>{"—"};
-    rows.push_back({fmt::format("{}", gear), paper[0], band_text(b(ph.stft)), band_text(b(ph.hht)),
-                    band_text(b(li.stft)), band_text(b(li.hht)), band_text({lit_lo, lit_hi})});
-    jb.push_back({{"gear", gear},
-                  {"paper", gear <= 6 ? nlohmann::json{kTable4[gear - 1][0], kTable4[gear - 1][1]}
-                                      : nlohmann::json()},
-                  {"physical_stft", {b(ph.stft).first, b(ph.stft).second}},
-                  {"physical_hht", {b(ph.hht).first, b(ph.hht).second}},
-                  {"literal_stft", {b(li.stft).first, b(li.stft).second}},
-                  {"literal_hht", {b(li.hht).first, b(li.hht).second}},
-                  {"literal_order2_formula", {lit_lo, lit_hi}}});
-    for (const GearRun* r : {&ph, &li}) {
+  for (int gear = 1; gear <= w.gears; ++gear) {
+    for (const GearRun* r : {&w.physical(gear), &w.literal(gear)}) {
       for (const auto* m : {&r->stft, &r->hht}) {
         for (std::size_t i = 0; i < m->track_t.size(); ++i) {
           const double row[] = {r->literal ? 1.0 : 0.0, static_cast<double>(gear),
@@ -150,10 +198,10 @@ void sweep_stage(Context& c) {
   }
   c.csv("fig14_dominant_tracks.csv", tracks,
         {{"excitation", "0 = physical, 1 = paper-literal"}, {"method", "0 = STFT, 1 = HHT (EMD)"}});
-  c.results()["table4"] = jb;
-  c.results()["seconds_per_gear"] = T;
+}
 
-  // Fig. 13: engine speed and ratios over the timeline.
+void draw_engine_speed(Context& c, const Sweeps& w) {
+  const io::Table& speed = w.speed;
   plot::Panel s13{.x = {.label = "time (s)"}, .y = {.label = "engine speed (rpm)"}};
   s13.lines.push_back({.x = speed.columns[0], .y = speed.columns[1], .width = 2.0});
   s13.legend = false;
@@ -168,14 +216,15 @@ void sweep_stage(Context& c) {
         plot::stacked({std::move(s13), std::move(r13)},
                       "Fig. 13: engine speed and gear ratios, one sweep per gear"),
         1200, 600);
+}
 
-  // Fig. 14: the dominant tracks over the timeline, physical and paper-literal.
+void draw_dominant_tracks(Context& c, const Sweeps& w) {
   std::vector<plot::Panel> panels;
   for (const bool literal : {false, true}) {
     plot::Panel pn{.title = literal ? "paper-literal sin(n·θ̇·t)" : "physical: n × engine angle",
                    .x = {.label = "time (s)"},
                    .y = {.label = "dominant frequency (Hz)"}};
-    for (const GearRun& r : runs) {
+    for (const GearRun& r : w.runs) {
       if (r.literal != literal) continue;
       const bool first = r.gear == 1;
       pn.lines.push_back({.x = r.stft.track_t,
@@ -189,9 +238,9 @@ void sweep_stage(Context& c) {
                           .width = 1.0,
                           .label = first ? "HHT (EMD)" : ""});
       if (r.gear <= 6) {
-        const double t0 = (r.gear - 1) * T;
+        const double t0 = (r.gear - 1) * w.T;
         for (const double f : kTable4[r.gear - 1])
-          pn.lines.push_back({.x = {t0, t0 + T},
+          pn.lines.push_back({.x = {t0, t0 + w.T},
                               .y = {f, f},
                               .color = plot::Color{0.2, 0.2, 0.2},
                               .width = 1.0,
@@ -204,11 +253,13 @@ void sweep_stage(Context& c) {
   c.png("fig14_dominant_tracks.png",
         plot::stacked(std::move(panels), "Fig. 14: dominant frequency of θ̈2 − θ̈1 per gear"), 1400,
         800);
+}
 
-  // The 2nd gear's maps: both excitations by STFT and plain EMD, the physical one also by the
-  // order-masked HHT.
+/// The 2nd gear's maps: both excitations by STFT and plain EMD, the physical one also by the
+/// order-masked HHT.
+void draw_gear2_maps(Context& c, const Sweeps& w) {
   std::vector<plot::Panel> maps;
-  for (const GearRun* r : {&runs[1], &runs[static_cast<std::size_t>(gears + 1)]}) {
+  for (const GearRun* r : {&w.physical(2), &w.literal(2)}) {
     std::vector<const TimeFrequency*> ms = {&r->stft, &r->hht};
     if (!r->literal) ms.push_back(&r->masked);
     for (const TimeFrequency* m : ms) {
@@ -225,6 +276,25 @@ void sweep_stage(Context& c) {
          .share_x = false,
          .share_y = true},
         1800, 900);
+}
+
+void report_table4(Context& c, const Sweeps& w, const std::vector<GearBands>& bands) {
+  std::vector<std::vector<std::string>> rows;
+  nlohmann::json jb = nlohmann::json::array();
+  for (const GearBands& g : bands) {
+    std::vector<std::string> row = {fmt::format("{}", g.gear),
+                                    g.paper ? band_text(*g.paper) : std::string("—")};
+    for (const auto& b : g.bands) row.push_back(band_text(b));
+    rows.push_back(std::move(row));
+    nlohmann::json jg = {
+        {"gear", g.gear},
+        {"paper", g.paper ? nlohmann::json{g.paper->first, g.paper->second} : nlohmann::json()}};
+    for (std::size_t k = 0; k < 5; ++k)
+      jg[kAnalysisKeys[k]] = {g.bands[k].first, g.bands[k].second};
+    jb.push_back(std::move(jg));
+  }
+  c.results()["table4"] = jb;
+  c.results()["seconds_per_gear"] = w.T;
 
   auto& rep = c.report();
   rep.paragraph(fmt::format(
@@ -233,39 +303,28 @@ void sweep_stage(Context& c) {
       "of the dominant-frequency track of θ̈2 − θ̈1 (STFT: Hann {} / hop {}; HHT: EMD, the same "
       "bins and steps). The last column is the order-2 frequency n·(θ̇ + t·θ̈)/2π that the "
       "printed phase gives at the ends of each gear's sweep.",
-      T, T, T, fs, grid.frame, grid.hop));
-  rep.table({"gear", "Table 4 (Hz)", "physical, STFT", "physical, HHT", "paper-literal, STFT",
-             "paper-literal, HHT", "paper-literal order 2, formula"},
+      w.T, w.T, w.T, w.fs, w.grid.frame, w.grid.hop));
+  rep.table({"gear", "Table 4 (Hz)", kAnalyses[0], kAnalyses[1], kAnalyses[2], kAnalyses[3],
+             kAnalyses[4]},
             rows);
-  // Which analysis lands closest to Table 4: mean |difference| over both ends of every gear.
-  const char* names[] = {"physical, STFT", "physical, HHT", "paper-literal, STFT",
-                         "paper-literal, HHT", "paper-literal order 2, formula"};
-  double dev[5] = {0, 0, 0, 0, 0};
-  int count = 0;
-  for (const auto& jg : jb) {
-    if (jg["paper"].is_null()) continue;
-    const char* keys[] = {"physical_stft", "physical_hht", "literal_stft", "literal_hht",
-                          "literal_order2_formula"};
-    for (std::size_t k = 0; k < 5; ++k)
-      for (std::size_t e = 0; e < 2; ++e)
-        dev[k] += std::abs(jg[keys[k]][e].get<double>() - jg["paper"][e].get<double>());
-    count += 2;
-  }
+  // Which analysis lands closest to Table 4.
+  const std::array<double, 5> dev = deviations_from_table4(bands);
   int best = 0;
   std::vector<std::vector<std::string>> drows;
   nlohmann::json jd = nlohmann::json::object();
   for (int k = 0; k < 5; ++k) {
-    dev[k] /= std::max(count, 1);
-    if (dev[k] < dev[best]) best = k;
-    drows.push_back({names[k], num(dev[k], 0)});
-    jd[names[k]] = dev[k];
+    const auto ku = static_cast<std::size_t>(k);
+    if (dev[ku] < dev[static_cast<std::size_t>(best)]) best = k;
+    drows.push_back({kAnalyses[ku], num(dev[ku], 0)});
+    jd[kAnalyses[ku]] = dev[ku];
   }
+  const auto bu = static_cast<std::size_t>(best);
   c.results()["table4_mean_abs_deviation_hz"] = jd;
-  c.results()["table4_closest"] = names[best];
+  c.results()["table4_closest"] = kAnalyses[bu];
   rep.paragraph("Mean distance of each column's band ends from Table 4's (Hz):");
   rep.table({"analysis", "mean distance of the band ends from Table 4 (Hz)"}, drows);
   rep.paragraph(
-      fmt::format("Closest to Table 4: **{}** ({:.0f} Hz on average).", names[best], dev[best]));
+      fmt::format("Closest to Table 4: **{}** ({:.0f} Hz on average).", kAnalyses[bu], dev[bu]));
   rep.paragraph(
       "Why they differ. With the physical excitation the harmonics sit at n × rpm/60 whatever "
       "the gear: order 2 runs 50 -> 150 Hz and order 4 100 -> 300 Hz in every gear, so the "
@@ -283,12 +342,15 @@ void sweep_stage(Context& c) {
                   "the physical excitation does not produce it."
                 : "The run above does not single out the HHT of the paper-literal "
                   "excitation as Table 4's origin; see the distances.");
-  // The order-masked HHT per gear: how closely each IMF follows its order line.
+}
+
+/// The order-masked HHT per gear: how closely each IMF follows its order line.
+void report_order_masks(Context& c, const Sweeps& w) {
   std::vector<std::vector<std::string>> orows;
   nlohmann::json jo = nlohmann::json::array();
   double worst = 0.0;
-  for (int gear = 1; gear <= gears; ++gear) {
-    const TimeFrequency& m = runs[static_cast<std::size_t>(gear - 1)].masked;
+  for (int gear = 1; gear <= w.gears; ++gear) {
+    const TimeFrequency& m = w.physical(gear).masked;
     const auto pct = [&](std::size_t k) {
       if (k >= m.order_deviation.size()) return std::string("—");
       worst = std::max(worst, m.order_deviation[k]);
@@ -298,6 +360,7 @@ void sweep_stage(Context& c) {
     jo.push_back({{"gear", gear}, {"imf_if_median_deviation_from_order", m.order_deviation}});
   }
   c.results()["order_masked_sweeps"] = jo;
+  auto& rep = c.report();
   rep.paragraph(fmt::format(
       "The order-masked HHT (physical excitation; masks following orders 4 and 2 along the "
       "engine speed, `--mask orders:4,2 --rpm-column rpm`) gives two IMFs, one per order line. "
@@ -310,6 +373,18 @@ void sweep_stage(Context& c) {
              "Fig. 14: dominant-frequency tracks, physical and paper-literal");
   rep.figure("fig14_gear2_maps.png",
              "2nd gear: STFT and Hilbert spectra for both excitations, and the order-masked HHT");
+}
+
+}  // namespace
+
+void sweep_stage(Context& c) {
+  const Sweeps w = run_sweeps(c);
+  write_tables(c, w);
+  draw_engine_speed(c, w);
+  draw_dominant_tracks(c, w);
+  draw_gear2_maps(c, w);
+  report_table4(c, w, bands_of(w));
+  report_order_masks(c, w);
 }
 
 }  // namespace sift::cli::study
