@@ -7,6 +7,7 @@
 #include "sift/fft/peaks.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -20,7 +21,7 @@ struct BinRange {
   std::size_t last = 0;   // last bin inside the band (inclusive)
 };
 
-BinRange band_bins(std::span<const double> freqs, const Band& band, const char* where) {
+BinRange band_bins(std::span<const double> freqs, const Band& band, std::string_view where) {
   std::size_t first = freqs.size(), last = 0;
   for (std::size_t b = 0; b < freqs.size(); ++b) {
     if (freqs[b] < band.fmin || freqs[b] > band.fmax) continue;
@@ -28,7 +29,7 @@ BinRange band_bins(std::span<const double> freqs, const Band& band, const char* 
     last = b;
   }
   detail::require(first < freqs.size(), where, "band.fmin", band.fmin,
-                  "and band.fmax = " + std::to_string(band.fmax) + " contain no bin");
+                  "and band.fmax = " + detail::format_value(band.fmax) + " contain no bin");
   return {first, last};
 }
 
@@ -45,7 +46,7 @@ RefinedPeak parabolic(double a, double b, double c, std::size_t k) {
   return {static_cast<double>(k) + d, b - 0.25 * (a - c) * d};
 }
 
-void check_spectrogram(const MagnitudeSpectrogram& s, const char* where) {
+void check_spectrogram(const MagnitudeSpectrogram& s, std::string_view where) {
   detail::require_size(s.freqs.size(), s.bins(), where, "s.freqs");
   detail::require_size(s.times.size(), s.frames(), where, "s.times");
 }
@@ -54,7 +55,7 @@ void check_spectrogram(const MagnitudeSpectrogram& s, const char* where) {
 
 RefinedPeak refine_peak(std::span<const double> m, std::size_t k, PeakInterpolation method) {
   detail::require(k < m.size(), "fft::refine_peak", "k", k,
-                  "not in [0, magnitude.size() = " + std::to_string(m.size()) + ")");
+                  "not in [0, magnitude.size() = " + detail::format_value(m.size()) + ")");
   const double b = m[k];
   if (method == PeakInterpolation::none || k == 0 || k + 1 >= m.size())
     return {static_cast<double>(k), b};
@@ -85,7 +86,7 @@ RefinedPeak refine_peak(std::span<const double> m, std::size_t k, PeakInterpolat
 void Band::validate(const char* where) const {
   detail::require(std::isfinite(fmin) && fmin >= 0.0, where, "band.fmin", fmin, "not in [0, inf)");
   detail::require(!std::isnan(fmax) && fmax > fmin, where, "band.fmax", fmax,
-                  "not in (fmin = " + std::to_string(fmin) + ", inf]");
+                  "not in (fmin = " + detail::format_value(fmin) + ", inf]");
 }
 
 void PeakOptions::validate() const {
@@ -205,6 +206,20 @@ Track track_ridge(const MagnitudeSpectrogram& s, const RidgeOptions& opts) {
   for (std::size_t k = 0; k < frames; ++k)
     append_point(t, s, k, range.first + path[k], opts.interpolation);
   return t;
+}
+
+namespace {
+using InterpolationName = detail::Named<PeakInterpolation>;
+constexpr std::array kInterpolationNames{
+    InterpolationName{"none", PeakInterpolation::none},
+    InterpolationName{"parabolic", PeakInterpolation::parabolic},
+    InterpolationName{"gaussian", PeakInterpolation::gaussian},
+    InterpolationName{"hann", PeakInterpolation::hann}};
+}  // namespace
+
+std::string to_string(PeakInterpolation m) { return detail::name_of(kInterpolationNames, m); }
+PeakInterpolation parse_peak_interpolation(std::string_view name) {
+  return detail::value_of(kInterpolationNames, name, "fft::parse_peak_interpolation");
 }
 
 }  // namespace sift::fft

@@ -10,6 +10,7 @@
 
 #include <fftw3.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -356,6 +357,24 @@ std::vector<double> rfft_frequencies(std::size_t n, double sample_rate) {
   for (std::size_t k = 0; k < f.size(); ++k)
     f[k] = static_cast<double>(k) * sample_rate / static_cast<double>(n);
   return f;
+}
+
+// ---------------------------------------------------------------------------------------------
+namespace {
+constexpr std::array kScalingNames{detail::Named<Scaling>{"none", Scaling::none},
+                                   detail::Named<Scaling>{"backward", Scaling::backward},
+                                   detail::Named<Scaling>{"ortho", Scaling::ortho}};
+constexpr std::array kRigorNames{detail::Named<Rigor>{"estimate", Rigor::estimate},
+                                 detail::Named<Rigor>{"measure", Rigor::measure}};
+}  // namespace
+
+std::string to_string(Scaling s) { return detail::name_of(kScalingNames, s); }
+Scaling parse_scaling(std::string_view name) {
+  return detail::value_of(kScalingNames, name, "fft::parse_scaling");
+}
+std::string to_string(Rigor r) { return detail::name_of(kRigorNames, r); }
+Rigor parse_rigor(std::string_view name) {
+  return detail::value_of(kRigorNames, name, "fft::parse_rigor");
 }
 
 }  // namespace sift::fft

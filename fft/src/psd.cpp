@@ -4,6 +4,7 @@
 #include "sift/fft/psd.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "check.hpp"
@@ -39,9 +40,10 @@ void WelchOptions::validate() const {
   detail::require(segment_size >= 1 && segment_size <= (1U << 31) - 1, where, "segment_size",
                   segment_size, "not in [1, 2^31)");
   detail::require(hop_size <= segment_size, where, "hop_size", hop_size,
-                  "not 0 or in [1, segment_size = " + std::to_string(segment_size) + "]");
+                  "not 0 or in [1, segment_size = " + detail::format_value(segment_size) + "]");
   detail::require(nfft == 0 || (nfft >= segment_size && nfft <= (1U << 31) - 1), where, "nfft",
-                  nfft, "not 0 or in [segment_size = " + std::to_string(segment_size) + ", 2^31)");
+                  nfft,
+                  "not 0 or in [segment_size = " + detail::format_value(segment_size) + ", 2^31)");
   detail::require(std::isfinite(sample_rate) && sample_rate > 0.0, where, "sample_rate",
                   sample_rate, "not in (0, inf)");
   window.validate();
@@ -64,7 +66,7 @@ AveragedSpectrum welch(std::span<const double> x, const WelchOptions& opts,
                        SpectrumScaling scaling) {
   opts.validate();
   detail::require(x.size() >= opts.segment_size, "fft::welch", "x.size()", x.size(),
-                  "is shorter than segment_size = " + std::to_string(opts.segment_size));
+                  "is shorter than segment_size = " + detail::format_value(opts.segment_size));
   const StftOptions framing = opts.framing();
   detail::FrameAnalyzer an(x, framing);
   const auto& g = an.geometry();
@@ -113,6 +115,16 @@ AveragedSpectrum averaged_amplitude_spectrum(std::span<const double> x, const We
   detail::require(is_amplitude(scaling), "fft::averaged_amplitude_spectrum", "scaling",
                   to_string(scaling), "must be peak, rms or magnitude");
   return welch(x, opts, scaling);
+}
+
+namespace {
+constexpr std::array kAverageNames{detail::Named<Average>{"mean", Average::mean},
+                                   detail::Named<Average>{"median", Average::median}};
+}  // namespace
+
+std::string to_string(Average a) { return detail::name_of(kAverageNames, a); }
+Average parse_average(std::string_view name) {
+  return detail::value_of(kAverageNames, name, "fft::parse_average");
 }
 
 }  // namespace sift::fft

@@ -39,12 +39,12 @@ void StftOptions::validate() const {
                   "not in [1, 2^31)");
   if (hop_size == 0)
     detail::require(overlap < frame_size, where, "overlap", overlap,
-                    "not in [0, frame_size - 1 = " + std::to_string(frame_size - 1) + "]");
+                    "not in [0, frame_size - 1 = " + detail::format_value(frame_size - 1) + "]");
   else
     detail::require(hop_size <= frame_size, where, "hop_size", hop_size,
-                    "not in [1, frame_size = " + std::to_string(frame_size) + "]");
+                    "not in [1, frame_size = " + detail::format_value(frame_size) + "]");
   detail::require(nfft == 0 || (nfft >= frame_size && nfft <= kMaxLength), where, "nfft", nfft,
-                  "not 0 or in [frame_size = " + std::to_string(frame_size) + ", 2^31)");
+                  "not 0 or in [frame_size = " + detail::format_value(frame_size) + ", 2^31)");
   detail::require(std::isfinite(sample_rate) && sample_rate > 0.0, where, "sample_rate",
                   sample_rate, "not in (0, inf)");
   window.validate();
@@ -195,13 +195,23 @@ constexpr std::array kScalingNames{
     ScalingName{"peak", SpectrumScaling::peak}, ScalingName{"rms", SpectrumScaling::rms},
     ScalingName{"power", SpectrumScaling::power}, ScalingName{"psd", SpectrumScaling::psd},
     ScalingName{"magnitude", SpectrumScaling::magnitude}};
+constexpr std::array kPaddingNames{detail::Named<Padding>{"zeros", Padding::zeros},
+                                   detail::Named<Padding>{"reflect", Padding::reflect}};
+constexpr std::array kDetrendNames{detail::Named<Detrend>{"none", Detrend::none},
+                                   detail::Named<Detrend>{"constant", Detrend::constant}};
 }  // namespace
 
 std::string to_string(SpectrumScaling s) { return detail::name_of(kScalingNames, s); }
-
-SpectrumScaling parse_spectrum_scaling(const std::string& name) {
-  return detail::value_of(kScalingNames, name, "fft::parse_spectrum_scaling",
-                          "peak, rms, power, psd, magnitude");
+SpectrumScaling parse_spectrum_scaling(std::string_view name) {
+  return detail::value_of(kScalingNames, name, "fft::parse_spectrum_scaling");
+}
+std::string to_string(Padding p) { return detail::name_of(kPaddingNames, p); }
+Padding parse_padding(std::string_view name) {
+  return detail::value_of(kPaddingNames, name, "fft::parse_padding");
+}
+std::string to_string(Detrend d) { return detail::name_of(kDetrendNames, d); }
+Detrend parse_detrend(std::string_view name) {
+  return detail::value_of(kDetrendNames, name, "fft::parse_detrend");
 }
 
 namespace {

@@ -131,14 +131,18 @@ constexpr std::array kWindowNames{
     WindowName{"blackmanharris", Window::blackman_harris},
     WindowName{"flattop", Window::flat_top},
 };
+
+constexpr std::array kSymmetryNames{detail::Named<Symmetry>{"periodic", Symmetry::periodic},
+                                    detail::Named<Symmetry>{"symmetric", Symmetry::symmetric}};
 }  // namespace
 
 std::string to_string(Window w) { return detail::name_of(kWindowNames, w); }
-
-Window parse_window(const std::string& name) {
-  return detail::value_of(kWindowNames, name, "fft::parse_window",
-                          "rectangular, hann, hamming, blackman, blackman_harris, flat_top, "
-                          "kaiser, tukey");
+Window parse_window(std::string_view name) {
+  return detail::value_of(kWindowNames, name, "fft::parse_window");
+}
+std::string to_string(Symmetry s) { return detail::name_of(kSymmetryNames, s); }
+Symmetry parse_symmetry(std::string_view name) {
+  return detail::value_of(kSymmetryNames, name, "fft::parse_symmetry");
 }
 
 }  // namespace sift::fft

@@ -1,57 +1,50 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "check.hpp"
 #include "common.hpp"
 #include "extrema.hpp"
 
 namespace sift::hht {
 
-std::string_view to_string(SiftStop s) noexcept {
-  switch (s) {
-    case SiftStop::fixed:
-      return "fixed";
-    case SiftStop::s_number:
-      return "s_number";
-    case SiftStop::cauchy_sd:
-      return "cauchy_sd";
-    case SiftStop::rilling:
-      return "rilling";
-    case SiftStop::max_siftings:
-      return "max_siftings";
-    case SiftStop::few_extrema:
-      return "few_extrema";
-    case SiftStop::fix_h:
-      return "fix_h";
-    case SiftStop::pyemd:
-      return "pyemd";
-  }
-  return "unknown";
-}
+namespace {
+constexpr std::array kSiftStopNames{
+    detail::Named<SiftStop>{"fixed", SiftStop::fixed},
+    detail::Named<SiftStop>{"s_number", SiftStop::s_number},
+    detail::Named<SiftStop>{"cauchy_sd", SiftStop::cauchy_sd},
+    detail::Named<SiftStop>{"rilling", SiftStop::rilling},
+    detail::Named<SiftStop>{"max_siftings", SiftStop::max_siftings},
+    detail::Named<SiftStop>{"few_extrema", SiftStop::few_extrema},
+    detail::Named<SiftStop>{"fix_h", SiftStop::fix_h},
+    detail::Named<SiftStop>{"pyemd", SiftStop::pyemd},
+};
+static_assert(kSiftStopNames.size() == kSiftStopCount);
+constexpr std::array kDecompositionStopNames{
+    detail::Named<DecompositionStop>{"too_few_samples", DecompositionStop::too_few_samples},
+    detail::Named<DecompositionStop>{"max_imfs", DecompositionStop::max_imfs},
+    detail::Named<DecompositionStop>{"few_extrema", DecompositionStop::few_extrema},
+    detail::Named<DecompositionStop>{"energy_ratio", DecompositionStop::energy_ratio},
+    detail::Named<DecompositionStop>{"small_residue", DecompositionStop::small_residue},
+};
+static_assert(kDecompositionStopNames.size() == kDecompositionStopCount);
+}  // namespace
 
-std::string_view to_string(DecompositionStop s) noexcept {
-  switch (s) {
-    case DecompositionStop::too_few_samples:
-      return "too_few_samples";
-    case DecompositionStop::max_imfs:
-      return "max_imfs";
-    case DecompositionStop::few_extrema:
-      return "few_extrema";
-    case DecompositionStop::energy_ratio:
-      return "energy_ratio";
-    case DecompositionStop::small_residue:
-      return "small_residue";
-  }
-  return "unknown";
+std::string to_string(SiftStop s) { return detail::name_of(kSiftStopNames, s); }
+SiftStop parse_sift_stop(std::string_view name) {
+  return detail::value_of(kSiftStopNames, name, "hht::parse_sift_stop");
+}
+std::string to_string(DecompositionStop s) { return detail::name_of(kDecompositionStopNames, s); }
+DecompositionStop parse_decomposition_stop(std::string_view name) {
+  return detail::value_of(kDecompositionStopNames, name, "hht::parse_decomposition_stop");
 }
 
 std::span<const double> Decomposition::imf(std::size_t k) const {
-  if (k >= size()) {
-    throw std::invalid_argument("hht::Decomposition::imf: k = " + std::to_string(k) +
-                                " not in [0, " + std::to_string(size()) + ")");
-  }
+  detail::require(k < size(), "hht::Decomposition::imf", "k", k,
+                  "not in [0, " + detail::format_value(size()) + ")");
   return {imfs.col(static_cast<Eigen::Index>(k)).data(), static_cast<std::size_t>(imfs.rows())};
 }
 
@@ -67,9 +60,7 @@ namespace detail {
 void check_finite(std::span<const double> x, std::string_view fn) {
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
-      throw std::invalid_argument(std::string(fn) + ": x[" + std::to_string(i) + "] = " +
-                                  (std::isnan(x[i]) ? "nan" : (x[i] > 0 ? "inf" : "-inf")) +
-                                  " is not finite (the input must be finite)");
+      fail(fn, "x[" + format_value(i) + "]", x[i], "is not finite (the input must be finite)");
     }
   }
 }

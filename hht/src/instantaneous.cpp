@@ -6,13 +6,13 @@
 #include "sift/hht/instantaneous.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <numbers>
-#include <sstream>
-#include <stdexcept>
 #include <string>
 
+#include "check.hpp"
 #include "instantaneous_detail.hpp"
 #include "instantaneous_gzc.hpp"
 #include "sift/fft/hilbert.hpp"
@@ -22,23 +22,29 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-template <class T>
-[[noreturn]] void fail(const char* field, T value, const char* range) {
-  std::ostringstream os;
-  os.precision(17);
-  os << "hht::InstantaneousOptions: " << field << " = " << value << " not in " << range;
-  throw std::invalid_argument(os.str());
-}
-
+// Throws "<fn>: x[i] = <value> is not finite" for the first sample that is not.
 void check_finite(std::span<const double> x, const char* fn) {
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
-      std::ostringstream os;
-      os << fn << ": x[" << i << "] = " << x[i] << " is not finite";
-      throw std::invalid_argument(os.str());
+      detail::fail(fn, "x[" + detail::format_value(i) + "]", x[i], "is not finite");
     }
   }
 }
+
+constexpr std::array kMethodNames{
+    detail::Named<FrequencyMethod>{"analytic", FrequencyMethod::analytic},
+    detail::Named<FrequencyMethod>{"nht", FrequencyMethod::nht},
+    detail::Named<FrequencyMethod>{"dq", FrequencyMethod::dq},
+    detail::Named<FrequencyMethod>{"gzc", FrequencyMethod::gzc},
+};
+constexpr std::array kDerivativeNames{
+    detail::Named<PhaseDerivative>{"central", PhaseDerivative::central},
+    detail::Named<PhaseDerivative>{"robust", PhaseDerivative::robust},
+};
+constexpr std::array kEndTreatmentNames{
+    detail::Named<EndTreatment>{"none", EndTreatment::none},
+    detail::Named<EndTreatment>{"mirror", EndTreatment::mirror},
+};
 
 // x at the fractional position s in [0, n - 1], by the cubic (4-point Lagrange) interpolant
 // through the samples around it (clamped to the signal at the ends).
@@ -211,20 +217,23 @@ void set_flags(std::span<const double> x, const InstantaneousOptions& opts, Inst
 }  // namespace
 
 void InstantaneousOptions::validate() const {
+  using detail::fail;
+  constexpr const char* kType = "hht::InstantaneousOptions";
   if (!(sample_rate > 0.0) || !std::isfinite(sample_rate)) {
-    fail("sample_rate", sample_rate, "(0, inf)");
+    fail(kType, "sample_rate", sample_rate, "not in (0, inf)");
   }
   if (!(amplitude_floor >= 0.0 && amplitude_floor < 1.0)) {
-    fail("amplitude_floor", amplitude_floor, "[0, 1)");
+    fail(kType, "amplitude_floor", amplitude_floor, "not in [0, 1)");
   }
-  if (smoothing < 1 || smoothing % 2 == 0) fail("smoothing", smoothing, "odd [1, inf)");
+  if (smoothing < 1 || smoothing % 2 == 0)
+    fail(kType, "smoothing", smoothing, "not in odd [1, inf)");
   if (!(normalisation_tolerance > 0.0 && normalisation_tolerance < 1.0)) {
-    fail("normalisation_tolerance", normalisation_tolerance, "(0, 1)");
+    fail(kType, "normalisation_tolerance", normalisation_tolerance, "not in (0, 1)");
   }
   if (normalisation_iterations < 1 || normalisation_iterations > 100) {
-    fail("normalisation_iterations", normalisation_iterations, "[1, 100]");
+    fail(kType, "normalisation_iterations", normalisation_iterations, "not in [1, 100]");
   }
-  if (!(dq_limit > 0.0 && dq_limit <= 1.0)) fail("dq_limit", dq_limit, "(0, 1]");
+  if (!(dq_limit > 0.0 && dq_limit <= 1.0)) fail(kType, "dq_limit", dq_limit, "not in (0, 1]");
   switch (method) {
     case FrequencyMethod::analytic:
     case FrequencyMethod::nht:
@@ -232,13 +241,16 @@ void InstantaneousOptions::validate() const {
     case FrequencyMethod::gzc:
       break;
     default:
-      fail("method", static_cast<int>(method), "{analytic, nht, dq, gzc}");
+      fail(kType, "method", static_cast<int>(method),
+           "not in {" + detail::names_of(kMethodNames) + "}");
   }
   if (derivative != PhaseDerivative::central && derivative != PhaseDerivative::robust) {
-    fail("derivative", static_cast<int>(derivative), "{central, robust}");
+    fail(kType, "derivative", static_cast<int>(derivative),
+         "not in {" + detail::names_of(kDerivativeNames) + "}");
   }
   if (end_treatment != EndTreatment::none && end_treatment != EndTreatment::mirror) {
-    fail("end_treatment", static_cast<int>(end_treatment), "{none, mirror}");
+    fail(kType, "end_treatment", static_cast<int>(end_treatment),
+         "not in {" + detail::names_of(kEndTreatmentNames) + "}");
   }
 }
 
@@ -356,27 +368,17 @@ Instantaneous instantaneous(const Decomposition& d, const InstantaneousOptions& 
   return instantaneous(Eigen::Ref<const Eigen::MatrixXd>(d.imfs), opts);
 }
 
-std::string_view to_string(FrequencyMethod m) noexcept {
-  switch (m) {
-    case FrequencyMethod::analytic:
-      return "analytic";
-    case FrequencyMethod::nht:
-      return "nht";
-    case FrequencyMethod::dq:
-      return "dq";
-    case FrequencyMethod::gzc:
-      return "gzc";
-  }
-  return "?";
-}
-
+std::string to_string(FrequencyMethod m) { return detail::name_of(kMethodNames, m); }
 FrequencyMethod parse_frequency_method(std::string_view name) {
-  for (auto m : {FrequencyMethod::analytic, FrequencyMethod::nht, FrequencyMethod::dq,
-                 FrequencyMethod::gzc}) {
-    if (name == to_string(m)) return m;
-  }
-  throw std::invalid_argument("hht::parse_frequency_method: '" + std::string(name) +
-                              "' is not one of analytic, nht, dq, gzc");
+  return detail::value_of(kMethodNames, name, "hht::parse_frequency_method");
+}
+std::string to_string(PhaseDerivative d) { return detail::name_of(kDerivativeNames, d); }
+PhaseDerivative parse_phase_derivative(std::string_view name) {
+  return detail::value_of(kDerivativeNames, name, "hht::parse_phase_derivative");
+}
+std::string to_string(EndTreatment e) { return detail::name_of(kEndTreatmentNames, e); }
+EndTreatment parse_end_treatment(std::string_view name) {
+  return detail::value_of(kEndTreatmentNames, name, "hht::parse_end_treatment");
 }
 
 }  // namespace sift::hht

@@ -11,10 +11,10 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "check.hpp"
 #include "common.hpp"
 #include "numpy_sum.hpp"
 #include "sift.hpp"
@@ -25,13 +25,6 @@
 
 namespace sift::hht {
 namespace {
-
-[[noreturn]] void fail(const char* field, double value, const char* range) {
-  std::ostringstream os;
-  os.precision(17);
-  os << "hht::MaskOptions: " << field << " = " << value << " not in " << range;
-  throw std::invalid_argument(os.str());
-}
 
 // One IMF of `in` as the emd package's get_next_imf gives it: sifted under opts, or `in`
 // itself when it has no envelopes. Returns whether the sift may go on (continue_flag).
@@ -85,36 +78,42 @@ void local_amplitude(const double* r, std::size_t n, const MaskOptions& mask, st
 }  // namespace
 
 void MaskOptions::validate() const {
+  using detail::fail;
+  using detail::format_value;
+  constexpr const char* kType = "hht::MaskOptions";
   for (double f : frequencies) {
-    if (!(f > 0.0 && f < 0.5)) fail("frequencies[i]", f, "(0, 0.5) cycles per sample");
+    if (!(f > 0.0 && f < 0.5))
+      fail(kType, "frequencies[i]", f, "not in (0, 0.5) cycles per sample");
   }
-  if (!(amplitude > 0.0) || !std::isfinite(amplitude)) fail("amplitude", amplitude, "(0, inf)");
-  if (phases < 1 || phases > 64) fail("phases", static_cast<double>(phases), "[1, 64]");
-  if (refinements > 16) fail("refinements", static_cast<double>(refinements), "[0, 16]");
-  if (!(step > 1.0) || !std::isfinite(step)) fail("step", step, "(1, inf)");
-  if (max_imfs < 1) fail("max_imfs", 0.0, "[1, inf)");
+  if (!(amplitude > 0.0) || !std::isfinite(amplitude)) {
+    fail(kType, "amplitude", amplitude, "not in (0, inf)");
+  }
+  if (phases < 1 || phases > 64) fail(kType, "phases", phases, "not in [1, 64]");
+  if (refinements > 16) fail(kType, "refinements", refinements, "not in [0, 16]");
+  if (!(step > 1.0) || !std::isfinite(step)) fail(kType, "step", step, "not in (1, inf)");
+  if (max_imfs < 1) fail(kType, "max_imfs", max_imfs, "not in [1, inf)");
   if (!(sift_threshold >= 0.0) || !std::isfinite(sift_threshold)) {
-    fail("sift_threshold", sift_threshold, "[0, inf)");
+    fail(kType, "sift_threshold", sift_threshold, "not in [0, inf)");
   }
   for (double o : orders) {
-    if (!(o > 0.0) || !std::isfinite(o)) fail("orders[i]", o, "(0, inf)");
+    if (!(o > 0.0) || !std::isfinite(o)) fail(kType, "orders[i]", o, "not in (0, inf)");
   }
   if (!orders.empty()) {
     for (std::size_t i = 0; i < shaft_angle.size(); ++i) {
       if (!std::isfinite(shaft_angle[i])) {
-        throw std::invalid_argument("hht::MaskOptions: shaft_angle[" + std::to_string(i) +
+        throw std::invalid_argument(std::string(kType) + ": shaft_angle[" + format_value(i) +
                                     "] is not finite");
       }
     }
     for (double o : orders) {
       for (std::size_t i = 1; i < shaft_angle.size(); ++i) {
         if (o * std::abs(shaft_angle[i] - shaft_angle[i - 1]) >= std::numbers::pi) {
-          std::ostringstream os;
-          os.precision(6);
-          os << "hht::MaskOptions: the mask of order " << o << " reaches Nyquist at sample " << i
-             << " (" << o * std::abs(shaft_angle[i] - shaft_angle[i - 1]) / std::numbers::pi / 2.0
-             << " cycles per sample; at most 0.5)";
-          throw std::invalid_argument(os.str());
+          const double cycles =
+              o * std::abs(shaft_angle[i] - shaft_angle[i - 1]) / std::numbers::pi / 2.0;
+          throw std::invalid_argument(std::string(kType) + ": the mask of order " +
+                                      format_value(o) + " reaches Nyquist at sample " +
+                                      format_value(i) + " (" + format_value(cycles) +
+                                      " cycles per sample; at most 0.5)");
         }
       }
     }
@@ -290,8 +289,8 @@ std::size_t mask_count(const MaskOptions& mask, const std::vector<double>& freqs
 void check_mask_length(const MaskOptions& mask, std::size_t n, const char* fn) {
   if (!mask.orders.empty() && mask.shaft_angle.size() != n) {
     throw std::invalid_argument(std::string(fn) + ": shaft_angle has " +
-                                std::to_string(mask.shaft_angle.size()) +
-                                " values for a signal of " + std::to_string(n) + " samples");
+                                format_value(mask.shaft_angle.size()) + " values for a signal of " +
+                                format_value(n) + " samples");
   }
 }
 

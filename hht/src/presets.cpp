@@ -4,8 +4,9 @@
 #include "sift/hht/presets.hpp"
 
 #include <array>
-#include <stdexcept>
 #include <string>
+
+#include "check.hpp"
 
 namespace sift::hht {
 namespace {
@@ -95,8 +96,7 @@ EmdOptions preset(std::string_view name) {
   }
   std::string known;
   for (auto k : kNames) known += (known.empty() ? "" : ", ") + std::string(k);
-  throw std::invalid_argument("hht::preset: name = \"" + std::string(name) + "\" not in {" + known +
-                              "}");
+  detail::fail("hht::preset", "name", "\"" + std::string(name) + "\"", "not in {" + known + "}");
 }
 
 }  // namespace sift::hht

@@ -4,17 +4,25 @@
 #include "sift/hht/spectrum.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <stdexcept>
+#include <limits>
+#include <string>
 
-#include "spectrum_check.hpp"
+#include "check.hpp"
 
 namespace sift::hht {
 namespace {
 
-using detail::spectrum_fail;
+using detail::fail;
 
 constexpr std::size_t kMaxBins = std::size_t{1} << 31;
+
+constexpr std::array kScaleNames{detail::Named<FrequencyScale>{"linear", FrequencyScale::linear},
+                                 detail::Named<FrequencyScale>{"log", FrequencyScale::log}};
+constexpr std::array kValueNames{
+    detail::Named<SpectrumValue>{"energy", SpectrumValue::energy},
+    detail::Named<SpectrumValue>{"amplitude", SpectrumValue::amplitude}};
 
 // Adds one sample's contribution to the block's entries; consecutive samples of one IMF in
 // the same bin are merged on the fly (the common case), the rest by merge_block().
@@ -61,17 +69,17 @@ void flush_block(std::vector<SpectrumEntry>& block, std::size_t count,
 }  // namespace
 
 void FrequencyGrid::validate() const {
-  const char* kType = "FrequencyGrid";
-  if (bins < 1 || bins >= kMaxBins) spectrum_fail(kType, "bins", bins, "[1, 2^31)");
-  if (!std::isfinite(fmin) || fmin < 0.0) spectrum_fail(kType, "fmin", fmin, "[0, fmax)");
+  const char* kType = "hht::FrequencyGrid";
+  if (bins < 1 || bins >= kMaxBins) fail(kType, "bins", bins, "not in [1, 2^31)");
+  if (!std::isfinite(fmin) || fmin < 0.0) fail(kType, "fmin", fmin, "not in [0, fmax)");
   if (scale == FrequencyScale::log && !(fmin > 0.0)) {
-    spectrum_fail(kType, "fmin", fmin, "(0, fmax) for a log grid");
+    fail(kType, "fmin", fmin, "not in (0, fmax) for a log grid");
   }
   if (fmax != 0.0 && (!std::isfinite(fmax) || !(fmax > fmin))) {
-    spectrum_fail(kType, "fmax", fmax, "(fmin, inf) or 0");
+    fail(kType, "fmax", fmax, "not in (fmin, inf) or 0");
   }
   if (scale != FrequencyScale::linear && scale != FrequencyScale::log) {
-    spectrum_fail(kType, "scale", static_cast<int>(scale), "{linear, log}");
+    fail(kType, "scale", static_cast<int>(scale), "not in {" + detail::names_of(kScaleNames) + "}");
   }
 }
 
@@ -79,7 +87,7 @@ FrequencyGrid FrequencyGrid::resolved(double sample_rate) const {
   FrequencyGrid g = *this;
   if (g.fmax == 0.0) g.fmax = 0.5 * sample_rate;
   g.validate();
-  if (g.fmax == 0.0) spectrum_fail("FrequencyGrid", "fmax", g.fmax, "(fmin, inf)");
+  if (g.fmax == 0.0) fail("hht::FrequencyGrid", "fmax", g.fmax, "not in (fmin, inf)");
   return g;
 }
 
@@ -114,16 +122,17 @@ std::vector<double> FrequencyGrid::centres() const {
 
 void HilbertSpectrumOptions::validate() const {
   grid.validate();
-  if (decimation < 1) spectrum_fail("HilbertSpectrumOptions", "decimation", decimation, "[1, inf)");
+  if (decimation < 1)
+    fail("hht::HilbertSpectrumOptions", "decimation", decimation, "not in [1, inf)");
   if (value != SpectrumValue::energy && value != SpectrumValue::amplitude) {
-    spectrum_fail("HilbertSpectrumOptions", "value", static_cast<int>(value),
-                  "{energy, amplitude}");
+    fail("hht::HilbertSpectrumOptions", "value", static_cast<int>(value),
+         "not in {" + detail::names_of(kValueNames) + "}");
   }
 }
 
 std::span<const SpectrumEntry> HilbertSpectrum::step(std::size_t j) const {
   if (j >= steps()) {
-    spectrum_fail("HilbertSpectrum::step", "j", j, "[0, steps())");
+    fail("hht::HilbertSpectrum::step", "j", j, "not in [0, steps())");
   }
   return {entries.data() + offsets[j], offsets[j + 1] - offsets[j]};
 }
@@ -144,7 +153,7 @@ fft::RowMatrix<double> HilbertSpectrum::dense() const {
 
 fft::RowMatrix<double> HilbertSpectrum::dense(const FrequencyGrid& g) const {
   g.validate();
-  if (g.fmax == 0.0) spectrum_fail("HilbertSpectrum::dense", "g.fmax", g.fmax, "(fmin, inf)");
+  if (g.fmax == 0.0) fail("hht::HilbertSpectrum::dense", "g.fmax", g.fmax, "not in (fmin, inf)");
   fft::RowMatrix<double> m = fft::RowMatrix<double>::Zero(static_cast<Eigen::Index>(steps()),
                                                           static_cast<Eigen::Index>(g.bins));
   for (std::size_t j = 0; j < steps(); ++j) {
@@ -233,10 +242,10 @@ HilbertSpectrum hilbert_spectrum(const Instantaneous& inst, const HilbertSpectru
 fft::RowMatrix<double> gaussian_smooth(const fft::RowMatrix<double>& map, double sigma_steps,
                                        double sigma_bins) {
   if (!(sigma_steps >= 0.0) || !std::isfinite(sigma_steps)) {
-    spectrum_fail("gaussian_smooth", "sigma_steps", sigma_steps, "[0, inf)");
+    fail("hht::gaussian_smooth", "sigma_steps", sigma_steps, "not in [0, inf)");
   }
   if (!(sigma_bins >= 0.0) || !std::isfinite(sigma_bins)) {
-    spectrum_fail("gaussian_smooth", "sigma_bins", sigma_bins, "[0, inf)");
+    fail("hht::gaussian_smooth", "sigma_bins", sigma_bins, "not in [0, inf)");
   }
   // One pass along one axis of a row-major map: `len` cells `stride` apart, `lines` lines.
   auto pass = [](const fft::RowMatrix<double>& in, double sigma, bool along_rows) {
@@ -283,10 +292,11 @@ MarginalSpectrum marginal_spectrum(const HilbertSpectrum& s) {
 
 std::vector<double> band_energy(const HilbertSpectrum& s, double fmin, double fmax) {
   if (s.value != SpectrumValue::energy) {
-    spectrum_fail("band_energy", "s.value", "amplitude", "{energy}");
+    fail("hht::band_energy", "s.value", to_string(s.value), "not in {energy}");
   }
-  if (!(fmin >= 0.0) || std::isnan(fmin)) spectrum_fail("band_energy", "fmin", fmin, "[0, fmax)");
-  if (!(fmax > fmin)) spectrum_fail("band_energy", "fmax", fmax, "(fmin, inf]");
+  if (!(fmin >= 0.0) || std::isnan(fmin))
+    fail("hht::band_energy", "fmin", fmin, "not in [0, fmax)");
+  if (!(fmax > fmin)) fail("hht::band_energy", "fmax", fmax, "not in (fmin, inf]");
   std::vector<double> out(s.steps(), 0.0);
   for (std::size_t j = 0; j < s.steps(); ++j) {
     for (const auto& e : s.step(j)) {
@@ -298,6 +308,15 @@ std::vector<double> band_energy(const HilbertSpectrum& s, double fmin, double fm
 
 std::vector<double> instantaneous_energy(const HilbertSpectrum& s) {
   return band_energy(s, 0.0, std::numeric_limits<double>::infinity());
+}
+
+std::string to_string(FrequencyScale s) { return detail::name_of(kScaleNames, s); }
+FrequencyScale parse_frequency_scale(std::string_view name) {
+  return detail::value_of(kScaleNames, name, "hht::parse_frequency_scale");
+}
+std::string to_string(SpectrumValue v) { return detail::name_of(kValueNames, v); }
+SpectrumValue parse_spectrum_value(std::string_view name) {
+  return detail::value_of(kValueNames, name, "hht::parse_spectrum_value");
 }
 
 }  // namespace sift::hht

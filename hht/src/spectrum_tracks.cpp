@@ -5,13 +5,13 @@
 #include <cmath>
 #include <limits>
 
+#include "check.hpp"
 #include "sift/hht/spectrum.hpp"
-#include "spectrum_check.hpp"
 
 namespace sift::hht {
 namespace {
 
-using detail::spectrum_fail;
+using detail::fail;
 
 // One candidate of a step: a bin inside the band with the IMFs' entries merged.
 struct Cell {
@@ -45,11 +45,11 @@ void cells_of(std::span<const SpectrumEntry> step, const DominantTrackOptions& o
 
 void DominantTrackOptions::validate() const {
   if (!(fmin >= 0.0) || !std::isfinite(fmin)) {
-    spectrum_fail("DominantTrackOptions", "fmin", fmin, "[0, fmax)");
+    fail("hht::DominantTrackOptions", "fmin", fmin, "not in [0, fmax)");
   }
-  if (!(fmax > fmin)) spectrum_fail("DominantTrackOptions", "fmax", fmax, "(fmin, inf]");
+  if (!(fmax > fmin)) fail("hht::DominantTrackOptions", "fmax", fmax, "not in (fmin, inf]");
   if (!(jump_penalty >= 0.0) || !std::isfinite(jump_penalty)) {
-    spectrum_fail("DominantTrackOptions", "jump_penalty", jump_penalty, "[0, inf)");
+    fail("hht::DominantTrackOptions", "jump_penalty", jump_penalty, "not in [0, inf)");
   }
 }
 
@@ -118,18 +118,19 @@ DominantTrack dominant_track(const HilbertSpectrum& s, const DominantTrackOption
 
 void OrderSpectrumOptions::validate() const {
   orders.validate();
-  if (orders.fmax == 0.0) spectrum_fail("OrderSpectrumOptions", "orders.fmax", 0, "(fmin, inf)");
+  if (orders.fmax == 0.0) fail("hht::OrderSpectrumOptions", "orders.fmax", 0, "not in (fmin, inf)");
   if (!(rpm_min >= 0.0) || !std::isfinite(rpm_min)) {
-    spectrum_fail("OrderSpectrumOptions", "rpm_min", rpm_min, "[0, rpm_max)");
+    fail("hht::OrderSpectrumOptions", "rpm_min", rpm_min, "not in [0, rpm_max)");
   }
   if (rpm_max != 0.0 && (!std::isfinite(rpm_max) || !(rpm_max > rpm_min))) {
-    spectrum_fail("OrderSpectrumOptions", "rpm_max", rpm_max, "(rpm_min, inf) or 0");
+    fail("hht::OrderSpectrumOptions", "rpm_max", rpm_max, "not in (rpm_min, inf) or 0");
   }
   if (rpm_bins < 1 || rpm_bins >= (std::size_t{1} << 31)) {
-    spectrum_fail("OrderSpectrumOptions", "rpm_bins", rpm_bins, "[1, 2^31)");
+    fail("hht::OrderSpectrumOptions", "rpm_bins", rpm_bins, "not in [1, 2^31)");
   }
   if (value != SpectrumValue::energy && value != SpectrumValue::amplitude) {
-    spectrum_fail("OrderSpectrumOptions", "value", static_cast<int>(value), "{energy, amplitude}");
+    fail("hht::OrderSpectrumOptions", "value", static_cast<int>(value),
+         "not in {energy, amplitude}");
   }
 }
 
@@ -137,7 +138,7 @@ OrderSpectrum order_spectrum(const Instantaneous& inst, std::span<const double> 
                              const OrderSpectrumOptions& opts) {
   opts.validate();
   const std::size_t n = inst.samples();
-  if (rpm.size() != n) spectrum_fail("order_spectrum", "rpm.size()", rpm.size(), "{samples}");
+  if (rpm.size() != n) fail("hht::order_spectrum", "rpm.size()", rpm.size(), "not in {samples}");
   const auto usable = [](double r) { return std::isfinite(r) && r > 0.0; };
   double lo = opts.rpm_min, hi = opts.rpm_max;
   if (hi == 0.0) {
@@ -147,7 +148,7 @@ OrderSpectrum order_spectrum(const Instantaneous& inst, std::span<const double> 
       dmin = std::min(dmin, r);
       dmax = std::max(dmax, r);
     }
-    if (dmax == 0.0) spectrum_fail("order_spectrum", "max(rpm)", 0, "(0, inf): no usable rpm");
+    if (dmax == 0.0) fail("hht::order_spectrum", "max(rpm)", 0, "not in (0, inf): no usable rpm");
     hi = dmax;
     if (lo == 0.0) lo = dmin;
     if (!(hi > lo)) hi = lo * (1.0 + 1e-9) + 1e-9;  // a constant speed: one narrow range

@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <limits>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "sift/fft/stft.hpp"
@@ -21,6 +23,10 @@ namespace sift::fft {
 ///   Hann-windowed tone up to the leakage of its negative-frequency image; other windows: biased).
 /// The offset d is clamped to [-0.5, 0.5]. Maxima at the first or last bin are not refined.
 enum class PeakInterpolation { none, parabolic, gaussian, hann };
+/// "none", "parabolic", "gaussian", "hann"; parse_peak_interpolation() is its inverse and throws
+/// std::invalid_argument listing the names.
+[[nodiscard]] std::string to_string(PeakInterpolation v);
+[[nodiscard]] PeakInterpolation parse_peak_interpolation(std::string_view name);
 
 /// A refined maximum: fractional bin and interpolated height (same units as the input).
 struct RefinedPeak {

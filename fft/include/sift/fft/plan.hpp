@@ -8,6 +8,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sift::fft {
@@ -23,6 +24,15 @@ enum class Scaling { none, backward, ortho };
 /// `estimate` (FFTW_ESTIMATE) plans in microseconds; `measure` (FFTW_MEASURE) times candidate
 /// algorithms (milliseconds to seconds per size) and records the result as wisdom.
 enum class Rigor { estimate, measure };
+
+/// "none", "backward", "ortho"; parse_scaling() is its inverse and throws std::invalid_argument
+/// listing the names.
+[[nodiscard]] std::string to_string(Scaling v);
+[[nodiscard]] Scaling parse_scaling(std::string_view name);
+/// "estimate", "measure"; parse_rigor() is its inverse and throws std::invalid_argument listing the
+/// names.
+[[nodiscard]] std::string to_string(Rigor v);
+[[nodiscard]] Rigor parse_rigor(std::string_view name);
 
 /// Real-to-complex / complex-to-real plan of fixed length n. The half spectrum has n/2+1 bins
 /// (FFTW r2c layout, bin k at frequency k/n cycles per sample; no packed format).

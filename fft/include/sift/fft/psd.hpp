@@ -4,6 +4,8 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "sift/fft/stft.hpp"
@@ -14,6 +16,10 @@ namespace sift::fft {
 /// How the segment spectra are combined: the arithmetic mean, or the median divided by its
 /// bias for chi-square(2) data (scipy.signal.welch average='median').
 enum class Average { mean, median };
+/// "mean", "median"; parse_average() is its inverse and throws std::invalid_argument listing the
+/// names.
+[[nodiscard]] std::string to_string(Average v);
+[[nodiscard]] Average parse_average(std::string_view name);
 
 /// Welch segmentation; defaults are scipy.signal.welch's (segments are never centred or padded:
 /// the samples after the last whole segment are not used).

@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sift/fft/plan.hpp"
@@ -28,6 +29,15 @@ enum class Padding { zeros, reflect };
 /// Per-frame detrending before the window is applied: `constant` subtracts the frame mean.
 enum class Detrend { none, constant };
 
+/// "zeros", "reflect"; parse_padding() is its inverse and throws std::invalid_argument listing the
+/// names.
+[[nodiscard]] std::string to_string(Padding v);
+[[nodiscard]] Padding parse_padding(std::string_view name);
+/// "none", "constant"; parse_detrend() is its inverse and throws std::invalid_argument listing the
+/// names.
+[[nodiscard]] std::string to_string(Detrend v);
+[[nodiscard]] Detrend parse_detrend(std::string_view name);
+
 /// Scaling of a magnitude spectrogram, for a one-sided spectrum of real input
 /// (docs/conventions-fft.md, "Output scalings"). With Z = DFT(w x) / sum(w) and
 /// c_k = 2 for 0 < k < nfft/2 (1 for DC and, when nfft is even, the Nyquist bin):
@@ -42,8 +52,8 @@ enum class SpectrumScaling { peak, rms, power, psd, magnitude };
 
 /// "peak", "rms", "power", "psd", "magnitude".
 [[nodiscard]] std::string to_string(SpectrumScaling s);
-/// Inverse of to_string(); throws std::invalid_argument naming the text otherwise.
-[[nodiscard]] SpectrumScaling parse_spectrum_scaling(const std::string& name);
+/// Inverse of to_string(); throws std::invalid_argument listing the names otherwise.
+[[nodiscard]] SpectrumScaling parse_spectrum_scaling(std::string_view name);
 /// True for the scalings in units of amplitude (peak, rms, magnitude), false for power and psd.
 [[nodiscard]] constexpr bool is_amplitude(SpectrumScaling s) noexcept {
   return s == SpectrumScaling::peak || s == SpectrumScaling::rms || s == SpectrumScaling::magnitude;

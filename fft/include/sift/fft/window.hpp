@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sift::fft {
@@ -61,8 +62,12 @@ struct WindowFactors {
 /// Name as used by the CLI and the docs: "rectangular", "hann", "hamming", "blackman",
 /// "blackman_harris", "flat_top", "kaiser", "tukey".
 [[nodiscard]] std::string to_string(Window w);
-/// Inverse of to_string(); also accepts "boxcar", "hanning", "blackmanharris", "flattop".
-/// Throws std::invalid_argument for an unknown name.
-[[nodiscard]] Window parse_window(const std::string& name);
+/// Inverse of to_string(); also accepts "boxcar", "rect", "hanning", "blackmanharris",
+/// "flattop". Throws std::invalid_argument listing the names for an unknown one.
+[[nodiscard]] Window parse_window(std::string_view name);
+/// "periodic", "symmetric"; parse_symmetry() is its inverse and throws std::invalid_argument
+/// listing the names.
+[[nodiscard]] std::string to_string(Symmetry v);
+[[nodiscard]] Symmetry parse_symmetry(std::string_view name);
 
 }  // namespace sift::fft

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -37,8 +38,12 @@ enum class DecompositionStop {
 };
 inline constexpr std::size_t kDecompositionStopCount = 5;
 
-[[nodiscard]] std::string_view to_string(SiftStop s) noexcept;
-[[nodiscard]] std::string_view to_string(DecompositionStop s) noexcept;
+/// The enumerators' own spellings ("max_siftings", "few_extrema", ...); parse_<enum>() is the
+/// inverse and throws std::invalid_argument listing the names.
+[[nodiscard]] std::string to_string(SiftStop v);
+[[nodiscard]] SiftStop parse_sift_stop(std::string_view name);
+[[nodiscard]] std::string to_string(DecompositionStop v);
+[[nodiscard]] DecompositionStop parse_decomposition_stop(std::string_view name);
 
 struct ImfStats {
   /// Siftings done. Ensembles: the largest count over members.

@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -131,8 +132,17 @@ struct Normalised {
 [[nodiscard]] Normalised normalise(std::span<const double> imf,
                                    const InstantaneousOptions& opts = {});
 
-/// "analytic", "nht", "dq", "gzc"; parse throws std::invalid_argument listing the names.
-[[nodiscard]] std::string_view to_string(FrequencyMethod m) noexcept;
+/// "analytic", "nht", "dq", "gzc"; parse_frequency_method() is its inverse and throws
+/// std::invalid_argument listing the names.
+[[nodiscard]] std::string to_string(FrequencyMethod v);
 [[nodiscard]] FrequencyMethod parse_frequency_method(std::string_view name);
+/// "central", "robust"; parse_phase_derivative() is its inverse and throws std::invalid_argument
+/// listing the names.
+[[nodiscard]] std::string to_string(PhaseDerivative v);
+[[nodiscard]] PhaseDerivative parse_phase_derivative(std::string_view name);
+/// "none", "mirror"; parse_end_treatment() is its inverse and throws std::invalid_argument listing
+/// the names.
+[[nodiscard]] std::string to_string(EndTreatment v);
+[[nodiscard]] EndTreatment parse_end_treatment(std::string_view name);
 
 }  // namespace sift::hht

@@ -8,6 +8,8 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace sift::hht {
@@ -183,5 +185,16 @@ struct EnsembleOptions {
 };
 
 using EemdOptions = EnsembleOptions;
+
+/// The enumerators' own spellings; parse_<enum>() is the inverse of to_string() and throws
+/// std::invalid_argument listing the names.
+[[nodiscard]] std::string to_string(Spline v);
+[[nodiscard]] Spline parse_spline(std::string_view name);
+[[nodiscard]] std::string to_string(Boundary v);
+[[nodiscard]] Boundary parse_boundary(std::string_view name);
+[[nodiscard]] std::string to_string(StopRule v);
+[[nodiscard]] StopRule parse_stop_rule(std::string_view name);
+[[nodiscard]] std::string to_string(Convention v);
+[[nodiscard]] Convention parse_convention(std::string_view name);
 
 }  // namespace sift::hht

@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "sift/fft/stft.hpp"
@@ -22,6 +24,15 @@ enum class FrequencyScale { linear, log };
 /// What a cell holds: the instantaneous energy a^2 / 2 (the mean square of a tone of
 /// amplitude a) or the amplitude a, averaged over the samples of the time step.
 enum class SpectrumValue { energy, amplitude };
+
+/// "linear", "log"; parse_frequency_scale() is its inverse and throws std::invalid_argument listing
+/// the names.
+[[nodiscard]] std::string to_string(FrequencyScale v);
+[[nodiscard]] FrequencyScale parse_frequency_scale(std::string_view name);
+/// "energy", "amplitude"; parse_spectrum_value() is its inverse and throws std::invalid_argument
+/// listing the names.
+[[nodiscard]] std::string to_string(SpectrumValue v);
+[[nodiscard]] SpectrumValue parse_spectrum_value(std::string_view name);
 
 /// `bins` bins between the edges fmin and fmax, equal in width (linear) or in ratio (log).
 /// Also used for engine orders (OrderSpectrumOptions), the unit then being orders.

@@ -1,0 +1,25 @@
+# Fails when the modules' contract-message helpers (<module>/src/check.hpp) differ in anything
+# but the module's name in the namespace line: one message shape, one value format everywhere.
+# Usage: cmake -DROOT=<tree> -DMODULES=fft,hht -P check_helpers_agree.cmake
+if(NOT ROOT OR NOT MODULES)
+  message(FATAL_ERROR "check_helpers_agree: pass -DROOT=<source tree> -DMODULES=<m1,m2,...>")
+endif()
+string(REPLACE "," ";" MODULES "${MODULES}")
+set(reference "")
+set(reference_module "")
+foreach(m ${MODULES})
+  set(f ${ROOT}/${m}/src/check.hpp)
+  if(NOT EXISTS ${f})
+    message(FATAL_ERROR "check_helpers_agree: ${f} is missing")
+  endif()
+  file(READ ${f} text)
+  string(REPLACE "namespace sift::${m}::detail" "namespace sift::<module>::detail" text "${text}")
+  if(reference_module STREQUAL "")
+    set(reference "${text}")
+    set(reference_module ${m})
+  elseif(NOT text STREQUAL reference)
+    message(FATAL_ERROR "check_helpers_agree: ${m}/src/check.hpp differs from "
+                        "${reference_module}/src/check.hpp beyond the namespace; keep them one file")
+  endif()
+endforeach()
+message(STATUS "check_helpers_agree: ${MODULES} agree")
