@@ -83,12 +83,6 @@ RefinedPeak refine_peak(std::span<const double> m, std::size_t k, PeakInterpolat
   return {static_cast<double>(k), b};
 }
 
-void Band::validate(const char* where) const {
-  detail::require(std::isfinite(fmin) && fmin >= 0.0, where, "band.fmin", fmin, "not in [0, inf)");
-  detail::require(!std::isnan(fmax) && fmax > fmin, where, "band.fmax", fmax,
-                  "not in (fmin = " + detail::format_value(fmin) + ", inf]");
-}
-
 void PeakOptions::validate() const {
   band.validate("fft::PeakOptions");
   detail::require(max_peaks >= 1, "fft::PeakOptions", "max_peaks", max_peaks, "not in [1, inf)");
@@ -96,7 +90,7 @@ void PeakOptions::validate() const {
                   "min_prominence", min_prominence, "not in [0, inf)");
 }
 
-void DominantOptions::validate() const { band.validate("fft::DominantOptions"); }
+void DominantTrackOptions::validate() const { band.validate("fft::DominantTrackOptions"); }
 
 void RidgeOptions::validate() const {
   band.validate("fft::RidgeOptions");
@@ -134,22 +128,22 @@ std::vector<Peak> find_peaks(std::span<const double> m, std::span<const double> 
 }
 
 namespace {
-void append_point(Track& t, const MagnitudeSpectrogram& s, std::size_t k, std::size_t bin,
+void append_point(RidgeTrack& t, const MagnitudeSpectrogram& s, std::size_t k, std::size_t bin,
                   PeakInterpolation method) {
   const std::span<const double> row(s.values.data() + k * s.bins(), s.bins());
   const RefinedPeak r = refine_peak(row, bin, method);
   t.times.push_back(s.times[k]);
   t.freqs.push_back(bin_to_frequency(s.freqs, r.bin));
-  t.amplitudes.push_back(r.value);
+  t.values.push_back(r.value);
 }
 }  // namespace
 
-Track dominant_frequency(const MagnitudeSpectrogram& s, const DominantOptions& opts) {
+RidgeTrack dominant_track(const MagnitudeSpectrogram& s, const DominantTrackOptions& opts) {
   opts.validate();
-  check_spectrogram(s, "fft::dominant_frequency");
-  Track t;
+  check_spectrogram(s, "fft::dominant_track");
+  RidgeTrack t;
   if (s.frames() == 0) return t;
-  const BinRange range = band_bins(s.freqs, opts.band, "fft::dominant_frequency");
+  const BinRange range = band_bins(s.freqs, opts.band, "fft::dominant_track");
   for (std::size_t k = 0; k < s.frames(); ++k) {
     const double* row = s.values.data() + k * s.bins();
     const auto best = std::max_element(row + range.first, row + range.last + 1) - row;
@@ -158,10 +152,10 @@ Track dominant_frequency(const MagnitudeSpectrogram& s, const DominantOptions& o
   return t;
 }
 
-Track track_ridge(const MagnitudeSpectrogram& s, const RidgeOptions& opts) {
+RidgeTrack track_ridge(const MagnitudeSpectrogram& s, const RidgeOptions& opts) {
   opts.validate();
   check_spectrogram(s, "fft::track_ridge");
-  Track t;
+  RidgeTrack t;
   const std::size_t frames = s.frames();
   if (frames == 0) return t;
   const BinRange range = band_bins(s.freqs, opts.band, "fft::track_ridge");

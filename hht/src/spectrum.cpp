@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include "check.hpp"
@@ -290,25 +289,21 @@ MarginalSpectrum marginal_spectrum(const HilbertSpectrum& s) {
   return m;
 }
 
-std::vector<double> band_energy(const HilbertSpectrum& s, double fmin, double fmax) {
+std::vector<double> band_energy(const HilbertSpectrum& s, const fft::Band& band) {
   if (s.value != SpectrumValue::energy) {
     fail("hht::band_energy", "s.value", to_string(s.value), "not in {energy}");
   }
-  if (!(fmin >= 0.0) || std::isnan(fmin))
-    fail("hht::band_energy", "fmin", fmin, "not in [0, fmax)");
-  if (!(fmax > fmin)) fail("hht::band_energy", "fmax", fmax, "not in (fmin, inf]");
+  band.validate("hht::band_energy");
   std::vector<double> out(s.steps(), 0.0);
   for (std::size_t j = 0; j < s.steps(); ++j) {
     for (const auto& e : s.step(j)) {
-      if (e.frequency >= fmin && e.frequency <= fmax) out[j] += e.value;
+      if (e.frequency >= band.fmin && e.frequency <= band.fmax) out[j] += e.value;
     }
   }
   return out;
 }
 
-std::vector<double> instantaneous_energy(const HilbertSpectrum& s) {
-  return band_energy(s, 0.0, std::numeric_limits<double>::infinity());
-}
+std::vector<double> instantaneous_energy(const HilbertSpectrum& s) { return band_energy(s, {}); }
 
 std::string to_string(FrequencyScale s) { return detail::name_of(kScaleNames, s); }
 FrequencyScale parse_frequency_scale(std::string_view name) {

@@ -27,7 +27,7 @@ struct Cell {
 void cells_of(std::span<const SpectrumEntry> step, const DominantTrackOptions& o,
               std::vector<Cell>& out) {
   for (const auto& e : step) {  // sorted by bin: equal bins are adjacent
-    if (e.frequency < o.fmin || e.frequency > o.fmax || !(e.value > 0.0)) continue;
+    if (e.frequency < o.band.fmin || e.frequency > o.band.fmax || !(e.value > 0.0)) continue;
     if (out.empty() || out.back().bin != e.bin) {
       out.push_back({e.bin, 0.0, 0.0, -1, 0.0, 0.0, -1});
     }
@@ -44,22 +44,19 @@ void cells_of(std::span<const SpectrumEntry> step, const DominantTrackOptions& o
 }  // namespace
 
 void DominantTrackOptions::validate() const {
-  if (!(fmin >= 0.0) || !std::isfinite(fmin)) {
-    fail("hht::DominantTrackOptions", "fmin", fmin, "not in [0, fmax)");
-  }
-  if (!(fmax > fmin)) fail("hht::DominantTrackOptions", "fmax", fmax, "not in (fmin, inf]");
+  band.validate("hht::DominantTrackOptions");
   if (!(jump_penalty >= 0.0) || !std::isfinite(jump_penalty)) {
     fail("hht::DominantTrackOptions", "jump_penalty", jump_penalty, "not in [0, inf)");
   }
 }
 
-DominantTrack dominant_track(const HilbertSpectrum& s, const DominantTrackOptions& opts) {
+RidgeTrack dominant_track(const HilbertSpectrum& s, const DominantTrackOptions& opts) {
   opts.validate();
   const std::size_t steps = s.steps();
-  DominantTrack t;
+  RidgeTrack t;
   t.times = s.times;
   t.freqs.assign(steps, std::numeric_limits<double>::quiet_NaN());
-  t.energy.assign(steps, 0.0);
+  t.values.assign(steps, 0.0);
   t.imf.assign(steps, -1);
 
   // All candidates, step by step; first[j] .. first[j + 1] belong to step j.
@@ -97,7 +94,7 @@ DominantTrack dominant_track(const HilbertSpectrum& s, const DominantTrackOption
   auto pick = [&](std::size_t j, std::size_t c) {
     const Cell& cell = cells[c];
     t.freqs[j] = cell.freq_sum / cell.energy;
-    t.energy[j] = cell.energy;
+    t.values[j] = cell.energy;
     t.imf[j] = cell.imf;
   };
   for (std::size_t j = steps; j-- > 0;) {

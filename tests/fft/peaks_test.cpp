@@ -122,7 +122,7 @@ TEST(TrackTest, DominantFrequencyFollowsAChirpAndRidgeIgnoresABurst) {
   for (std::size_t i = 3000; i < 4000; ++i) x[i] += burst[i];
   const StftOptions o{.frame_size = 256, .hop_size = 64, .nfft = 512, .sample_rate = fs};
   const auto s = spectrogram(x, o, SpectrumScaling::peak);
-  const auto dom = dominant_frequency(s, {.band = {.fmin = 20.0, .fmax = 900.0}});
+  const auto dom = dominant_track(s, {.band = {.fmin = 20.0, .fmax = 900.0}});
   const auto ridge = track_ridge(s, {.band = {.fmin = 20.0, .fmax = 900.0}, .max_rate = 100.0});
   ASSERT_EQ(dom.times.size(), s.frames());
   ASSERT_EQ(ridge.freqs.size(), s.frames());
@@ -139,7 +139,7 @@ TEST(TrackTest, DominantFrequencyFollowsAChirpAndRidgeIgnoresABurst) {
   // The chirp moves 6.25 Hz per frame and smears over the 128 ms frame (+-6 Hz): 3 Hz bound.
   EXPECT_LT(worst_ridge, 3.0);
   EXPECT_GT(on_burst, 5U);
-  EXPECT_NEAR(ridge.amplitudes[s.frames() / 2], 1.0, 0.1);
+  EXPECT_NEAR(ridge.values[s.frames() / 2], 1.0, 0.1);
 }
 
 TEST(PeaksContractTest, BadOptionsThrowNamingTheField) {

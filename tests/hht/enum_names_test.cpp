@@ -73,6 +73,12 @@ TEST(ContractMessageTest, ValuesAreWrittenAtFullPrecision) {
   EXPECT_THAT([&] { io.validate(); },
               ThrowsMessage<std::invalid_argument>(
                   "hht::InstantaneousOptions: sample_rate = -0.19999999999999998 not in (0, inf)"));
+  // The band is fft::Band, checked (and named) as in fft.
+  DominantTrackOptions to;
+  to.band = {.fmin = 5.0, .fmax = 1.0};
+  EXPECT_THAT([&] { to.validate(); },
+              ThrowsMessage<std::invalid_argument>(
+                  "hht::DominantTrackOptions: band.fmax = 1 not in (fmin = 5, inf]"));
 }
 
 }  // namespace

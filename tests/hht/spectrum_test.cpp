@@ -173,7 +173,7 @@ TEST(SpectrumTest, MarginalSpectrumAndBandEnergy) {
   double rest = 0.0;
   for (std::size_t b = 0; b < 40; ++b) rest += (b == 10 || b == 24) ? 0.0 : m.values[b];
   EXPECT_EQ(rest, 0.0);
-  const auto low = band_energy(s, 40.0, 60.0);
+  const auto low = band_energy(s, {40.0, 60.0});
   const auto all = instantaneous_energy(s);
   ASSERT_EQ(low.size(), kN / 10);
   for (std::size_t j = 0; j < low.size(); ++j) {
@@ -248,12 +248,12 @@ TEST(SpectrumTest, RidgeContinuityIgnoresAOneStepBurst) {
   const auto ridge = dominant_track(s, to);
   EXPECT_NEAR(ridge.freqs[200], 61.0, 1e-9);
   EXPECT_EQ(ridge.imf[200], 0);
-  EXPECT_NEAR(ridge.energy[200], 0.5, 1e-12);
+  EXPECT_NEAR(ridge.values[200], 0.5, 1e-12);
   // A band that excludes the tone leaves steps empty: NaN frequency, zero energy, imf -1.
-  to.fmin = 100.0;
+  to.band.fmin = 100.0;
   const auto band = dominant_track(s, to);
   EXPECT_TRUE(std::isnan(band.freqs[10]));
-  EXPECT_EQ(band.energy[10], 0.0);
+  EXPECT_EQ(band.values[10], 0.0);
   EXPECT_EQ(band.imf[10], -1);
   EXPECT_NEAR(band.freqs[200], 201.0, 1e-9);
 }
@@ -321,8 +321,11 @@ TEST(SpectrumContractTest, RejectsBadGridsAndOptions) {
   so.decimation = 1;
   so.value = SpectrumValue::amplitude;
   const auto amp = hilbert_spectrum(inst, so);
-  EXPECT_THAT([&] { (void)band_energy(amp, 0.0, 10.0); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("energy")));
+  EXPECT_THAT(
+      [&] {
+        (void)band_energy(amp, {0.0, 10.0});
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("energy")));
   EXPECT_THAT([&] { (void)amp.step(amp.steps()); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("step")));
   DominantTrackOptions to;

@@ -4,13 +4,13 @@
 #pragma once
 
 #include <cstddef>
-#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "sift/fft/stft.hpp"
+#include "sift/fft/types.hpp"
 
 namespace sift::fft {
 
@@ -39,13 +39,6 @@ struct RefinedPeak {
 [[nodiscard]] RefinedPeak refine_peak(std::span<const double> magnitude, std::size_t k,
                                       PeakInterpolation method);
 
-/// A band of frequencies [fmin, fmax], Hz.
-struct Band {
-  double fmin = 0.0;                                      ///< [0, inf)
-  double fmax = std::numeric_limits<double>::infinity();  ///< (fmin, inf]
-  void validate(const char* where) const;
-};
-
 /// One spectral peak.
 struct Peak {
   std::size_t bin = 0;      ///< index of the local maximum
@@ -69,22 +62,23 @@ struct PeakOptions {
                                            std::span<const double> freqs,
                                            const PeakOptions& opts = {});
 
-/// A frequency track: one point per frame.
-struct Track {
-  std::vector<double> times;       ///< s
-  std::vector<double> freqs;       ///< Hz
-  std::vector<double> amplitudes;  ///< in the spectrogram's units
+/// A frequency ridge over time, one point per frame (hht::RidgeTrack is its Hilbert-spectrum
+/// counterpart, one point per time step).
+struct RidgeTrack {
+  std::vector<double> times;   ///< s
+  std::vector<double> freqs;   ///< Hz, refined
+  std::vector<double> values;  ///< the spectrogram's value there, refined, in its units
 };
 
-struct DominantOptions {
+struct DominantTrackOptions {
   Band band{};
   PeakInterpolation interpolation = PeakInterpolation::gaussian;
   void validate() const;
 };
 /// Per frame, the largest bin inside the band, refined. Throws std::invalid_argument when no
 /// bin lies inside the band.
-[[nodiscard]] Track dominant_frequency(const MagnitudeSpectrogram& s,
-                                       const DominantOptions& opts = {});
+[[nodiscard]] RidgeTrack dominant_track(const MagnitudeSpectrogram& s,
+                                        const DominantTrackOptions& opts = {});
 
 struct RidgeOptions {
   Band band{};
@@ -99,6 +93,6 @@ struct RidgeOptions {
 /// The ridge maximising sum_k ln(A_k(b_k)) - jump_penalty sum_k (b_k - b_{k-1})^2 subject to
 /// |b_k - b_{k-1}| <= max jump (Viterbi / dynamic programming over the band's bins), then
 /// refined per frame. O(frames x bins x jump).
-[[nodiscard]] Track track_ridge(const MagnitudeSpectrogram& s, const RidgeOptions& opts = {});
+[[nodiscard]] RidgeTrack track_ridge(const MagnitudeSpectrogram& s, const RidgeOptions& opts = {});
 
 }  // namespace sift::fft

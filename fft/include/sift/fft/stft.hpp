@@ -13,13 +13,10 @@
 #include <vector>
 
 #include "sift/fft/plan.hpp"
+#include "sift/fft/types.hpp"
 #include "sift/fft/window.hpp"
 
 namespace sift::fft {
-
-/// Row-major matrix: row r is contiguous (one STFT frame: the natural CSV row).
-template <typename T>
-using RowMatrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// What fills the samples outside [0, n) that a centred frame reaches.
 /// `zeros`: 0 (scipy boundary='zeros'); `reflect`: mirror about the end samples without

@@ -8,13 +8,12 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "sift/fft/stft.hpp"
+#include "sift/fft/types.hpp"
 #include "sift/hht/instantaneous.hpp"
 
 namespace sift::hht {
@@ -128,15 +127,14 @@ struct MarginalSpectrum {
 };
 [[nodiscard]] MarginalSpectrum marginal_spectrum(const HilbertSpectrum& s);
 
-/// Energy against time: per step the sum of the energy entries whose frequency lies in
-/// [fmin, fmax]. Throws std::invalid_argument for an amplitude spectrum or a bad band.
-[[nodiscard]] std::vector<double> band_energy(const HilbertSpectrum& s, double fmin, double fmax);
+/// Energy against time: per step the sum of the energy entries whose frequency lies in the
+/// band. Throws std::invalid_argument for an amplitude spectrum or a bad band.
+[[nodiscard]] std::vector<double> band_energy(const HilbertSpectrum& s, const fft::Band& band);
 /// The instantaneous energy per step, sum over all cells (an energy spectrum).
 [[nodiscard]] std::vector<double> instantaneous_energy(const HilbertSpectrum& s);
 
 struct DominantTrackOptions {
-  double fmin = 0.0;                                      ///< Hz, band, [0, fmax)
-  double fmax = std::numeric_limits<double>::infinity();  ///< Hz, (fmin, inf]
+  fft::Band band{};  ///< Hz; every frequency by default
   /// Ridge continuity: cost per squared bin of jump between steps, in units of ln(energy),
   /// [0, inf); 0 = the largest cell of each step, no continuity.
   double jump_penalty = 0.0;
@@ -147,19 +145,20 @@ struct DominantTrackOptions {
   void validate() const;
 };
 
-/// The dominant frequency, one point per step. Steps with no energy in the band have
-/// freq NaN, energy 0 and imf -1, and break the ridge.
-struct DominantTrack {
+/// A frequency ridge over time, one point per step (fft::RidgeTrack is its spectrogram
+/// counterpart). Steps with nothing in the band have freq NaN, value 0 and imf -1, and break
+/// the ridge.
+struct RidgeTrack {
   std::vector<double> times;   ///< s
   std::vector<double> freqs;   ///< Hz: value-weighted mean frequency inside the chosen bin
-  std::vector<double> energy;  ///< the chosen bin's value (sum over IMFs)
+  std::vector<double> values;  ///< the chosen bin's value (sum over IMFs), energy or amplitude
   std::vector<int> imf;        ///< 0-based IMF holding most of that bin's value, or -1
 };
 
 /// The track maximising sum_j ln E_j(b_j) - sum_j cost(b_j - b_j-1) (Viterbi over the
 /// non-empty bins of each step; O(sum_j C_j C_j-1) for C_j cells per step).
-[[nodiscard]] DominantTrack dominant_track(const HilbertSpectrum& s,
-                                           const DominantTrackOptions& opts = {});
+[[nodiscard]] RidgeTrack dominant_track(const HilbertSpectrum& s,
+                                        const DominantTrackOptions& opts = {});
 
 struct OrderSpectrumOptions {
   /// Engine orders (f / (rpm / 60)); fmax = 0 is not allowed here.
