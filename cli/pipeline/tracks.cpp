@@ -59,7 +59,7 @@ Ridges hht_ridges(const hht::HilbertSpectrum& s, const hht::DominantTrackOptions
   Ridges r;
   r.times = s.times;
   for (std::size_t k = 0; k < count; ++k) {
-    hht::DominantTrack t = hht::dominant_track(work, o);
+    hht::RidgeTrack t = hht::dominant_track(work, o);
     for (std::size_t j = 0; j < work.steps(); ++j) {
       const double f = t.freqs[j];
       if (std::isnan(f)) continue;
@@ -78,7 +78,7 @@ Ridges hht_ridges(const hht::HilbertSpectrum& s, const hht::DominantTrackOptions
       }
     }
     r.freqs.push_back(std::move(t.freqs));
-    r.energy.push_back(std::move(t.energy));
+    r.energy.push_back(std::move(t.values));
     r.imf.push_back(std::move(t.imf));
   }
   sort_by_energy(r);
@@ -96,7 +96,7 @@ Ridges stft_ridges(const fft::MagnitudeSpectrogram& s, const StftRidgeOptions& o
   r.times = s.times;
   for (std::size_t k = 0; k < count; ++k) {
     // Bins only: the refinement is done on s, whose neighbours the clearing has not touched.
-    fft::Track t;
+    fft::RidgeTrack t;
     if (o.jump_penalty > 0.0) {
       fft::RidgeOptions ro;
       ro.band = o.band;
@@ -105,10 +105,10 @@ Ridges stft_ridges(const fft::MagnitudeSpectrogram& s, const StftRidgeOptions& o
       ro.interpolation = fft::PeakInterpolation::none;
       t = fft::track_ridge(work, ro);
     } else {
-      fft::DominantOptions d;
+      fft::DominantTrackOptions d;
       d.band = o.band;
       d.interpolation = fft::PeakInterpolation::none;
-      t = fft::dominant_frequency(work, d);
+      t = fft::dominant_track(work, d);
     }
     std::vector<double> freq(frames, kNaN), energy(frames, 0.0);
     for (std::size_t j = 0; j < frames; ++j) {

@@ -3,7 +3,7 @@
 // `sift marginal --peaks`: the K strongest ridges (extract one with the library's tracker,
 // clear a neighbourhood around it, extract the next), engine-order cuts along a shaft speed,
 // and the K largest maxima of a marginal spectrum. Glue over hht::dominant_track,
-// fft::dominant_frequency, fft::track_ridge and fft::refine_peak; no I/O.
+// fft::dominant_track, fft::track_ridge and fft::refine_peak; no I/O.
 #pragma once
 
 #include <cstddef>
@@ -40,7 +40,7 @@ struct Ridges {
 /// How `sift dominant --method stft` follows a ridge.
 struct StftRidgeOptions {
   fft::Band band{};
-  /// 0: per frame the largest bin left (fft::dominant_frequency); above 0: fft::track_ridge
+  /// 0: per frame the largest bin left (fft::dominant_track); above 0: fft::track_ridge
   /// with this jump penalty and max_rate.
   double jump_penalty = 0.0;
   double max_rate = 0.0;  ///< Hz/s, fft::RidgeOptions::max_rate
@@ -49,7 +49,7 @@ struct StftRidgeOptions {
 /// stft: `count` ridges of the (power) spectrogram s, by the same extract-and-clear rule as
 /// hht_ridges on the bins of s (gap_hz = 0: kRidgeGapBins bins, 3 fs / nfft). Each ridge's
 /// bin is found on the cleared copy and refined (Gaussian interpolation) on s itself, so ridge 1
-/// equals the single track of fft::dominant_frequency / fft::track_ridge.
+/// equals the single track of fft::dominant_track / fft::track_ridge.
 [[nodiscard]] Ridges stft_ridges(const fft::MagnitudeSpectrogram& s, const StftRidgeOptions& o,
                                  std::size_t count, double gap_hz);
 

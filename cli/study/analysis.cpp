@@ -35,9 +35,9 @@ TimeFrequency stft_analysis(std::span<const double> x, const Grid& g) {
   r.freqs.assign(s.freqs.begin(), s.freqs.begin() + static_cast<std::ptrdiff_t>(keep));
   r.map = s.values.leftCols(static_cast<Eigen::Index>(keep));
   for (const double t : s.times) r.times.push_back(t + g.t0);
-  fft::DominantOptions d;
+  fft::DominantTrackOptions d;
   d.band = {g.band_lo, g.band_hi};
-  const fft::Track tr = fft::dominant_frequency(s, d);
+  const fft::RidgeTrack tr = fft::dominant_track(s, d);
   for (const double t : tr.times) r.track_t.push_back(t + g.t0);
   r.track_f = tr.freqs;
   r.marginal.assign(keep, 0.0);
@@ -69,9 +69,9 @@ TimeFrequency hht_analysis(std::span<const double> x, const Grid& g, const EmdAr
   r.freqs = h.spectrum.grid.centres();
   r.map = h.spectrum.dense();
   hht::DominantTrackOptions o;
-  o.fmin = g.band_lo;
-  o.fmax = g.band_hi;
-  const hht::DominantTrack t = hht::dominant_track(h.spectrum, o);
+  o.band.fmin = g.band_lo;
+  o.band.fmax = g.band_hi;
+  const hht::RidgeTrack t = hht::dominant_track(h.spectrum, o);
   for (const double tt : t.times) r.track_t.push_back(tt + g.t0);
   r.track_f = t.freqs;
   r.marginal = hht::marginal_spectrum(h.spectrum).values;

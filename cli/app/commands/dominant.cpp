@@ -147,8 +147,8 @@ Result hht_track(const sift::io::Channel& ch, std::span<const double> rpm, const
     return orders_result(sift::cli::hht_order_cut(r.spectrum, rpm, orders, a.order_width), orders);
   }
   hht::DominantTrackOptions o;
-  o.fmin = lo;
-  o.fmax = hi;
+  o.band.fmin = lo;
+  o.band.fmax = hi;
   o.jump_penalty = a.jump_penalty;
   o.max_jump = a.max_jump;
   if (a.tracks) {
@@ -158,7 +158,7 @@ Result hht_track(const sift::io::Channel& ch, std::span<const double> rpm, const
   }
   const auto t = hht::dominant_track(r.spectrum, o);
   Result out;
-  out.table = {{"time_s", "freq_hz", "energy"}, {t.times, t.freqs, t.energy}};
+  out.table = {{"time_s", "freq_hz", "energy"}, {t.times, t.freqs, t.values}};
   if (a.imf_column) {
     out.table.names.push_back("imf");
     std::vector<double> imf(t.imf.size());
@@ -203,7 +203,7 @@ Result stft_track(const sift::io::Channel& ch, std::span<const double> rpm, cons
     return ridges_result(
         sift::cli::stft_ridges(s, ro, static_cast<std::size_t>(*a.tracks), a.ridge_gap), false);
   }
-  fft::Track t;
+  fft::RidgeTrack t;
   if (a.jump_penalty > 0.0) {
     fft::RidgeOptions ro;
     ro.band = {lo, hi};
@@ -211,12 +211,12 @@ Result stft_track(const sift::io::Channel& ch, std::span<const double> rpm, cons
     ro.max_rate = max_rate;
     t = fft::track_ridge(s, ro);
   } else {
-    fft::DominantOptions d;
+    fft::DominantTrackOptions d;
     d.band = {lo, hi};
-    t = fft::dominant_frequency(s, d);
+    t = fft::dominant_track(s, d);
   }
   Result out;
-  out.table = {{"time_s", "freq_hz", "energy"}, {t.times, t.freqs, t.amplitudes}};
+  out.table = {{"time_s", "freq_hz", "energy"}, {t.times, t.freqs, t.values}};
   out.markers.push_back(track_markers(t.times, t.freqs, "dominant frequency"));
   return out;
 }

@@ -94,7 +94,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
     if (band) {
       const double hi = band->hi > 0.0 ? band->hi : std::numeric_limits<double>::infinity();
       t.names.push_back("band_energy");
-      t.columns.push_back(hht::band_energy(r.spectrum, band->lo, hi));
+      t.columns.push_back(hht::band_energy(r.spectrum, {band->lo, hi}));
     }
     sift::io::write_table(a.energy, t, prov);
   }

@@ -63,15 +63,15 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   const fft::Band band{.fmin = b.lo,
                        .fmax = b.hi > 0.0 ? b.hi : std::numeric_limits<double>::infinity()};
   const fft::PeakInterpolation interp = parse_interpolation(a.interpolation);
-  const fft::Track track =
+  const fft::RidgeTrack track =
       a.method == "ridge" ? fft::track_ridge(s, {.band = band,
                                                  .max_rate = a.max_rate,
                                                  .jump_penalty = a.jump_penalty,
                                                  .interpolation = interp})
-                          : fft::dominant_frequency(s, {.band = band, .interpolation = interp});
+                          : fft::dominant_track(s, {.band = band, .interpolation = interp});
   sift::io::Table t;
   t.names = {"time_s", "freq_hz", "amplitude"};
-  t.columns = {track.times, track.freqs, track.amplitudes};
+  t.columns = {track.times, track.freqs, track.values};
   if (ch.start_time) {
     for (double& v : t.columns[0]) v += *ch.start_time;
   }
