@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // sim benchmarks. BM_Sim_Sweep30s is the figure of docs/performance.md: a 30 s engine sweep
-// (1500 -> 4500 rpm, 2nd gear, absorber on J2 in the modified scheme: dct::benchmark_sweep)
+// (1500 -> 4500 rpm, 2nd gear, absorber on J2 in the modified scheme: dual_clutch::benchmark_sweep)
 // with output at 10 kHz; counters: real-time factor and RHS / Jacobian evaluations per
 // simulated second. BM_Sim_SweepShort is a 0.25 s version cheap enough for the ctest smoke run.
 #include <benchmark/benchmark.h>
@@ -12,7 +12,7 @@ namespace {
 using namespace sift::sim;
 
 void run_sweep(benchmark::State& state, double seconds) {
-  const dct::Scenario s = dct::benchmark_sweep(seconds);
+  const dual_clutch::Scenario s = dual_clutch::benchmark_sweep(seconds);
   SolverStats stats;
   for (auto _ : state) {
     SimResult r = simulate(s.network, s.drive, s.options);
@@ -33,7 +33,7 @@ void BM_Sim_Sweep30s(benchmark::State& state) { run_sweep(state, 30.0); }
 void BM_Sim_SweepShort(benchmark::State& state) { run_sweep(state, 0.25); }
 
 void BM_Sim_Modes(benchmark::State& state) {
-  const Network net = dct::gear_network(dct::Parameters{}, 3);
+  const Network net = dual_clutch::gear_network(dual_clutch::Parameters{}, 3);
   const LinearModel lin = assemble(net, {.variant = InertiaVariant::paper});
   for (auto _ : state) {
     auto m = modes(lin);

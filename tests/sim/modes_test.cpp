@@ -13,18 +13,18 @@
 #include <sstream>
 #include <string>
 
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 
 namespace sift::sim {
 namespace {
 
-std::vector<Mode> dct_modes(int gear, InertiaVariant v) {
-  const auto net = dct::gear_network(dct::Parameters{}, gear);
+std::vector<Mode> dual_clutch_modes(int gear, InertiaVariant v) {
+  const auto net = dual_clutch::gear_network(dual_clutch::Parameters{}, gear);
   return modes(assemble(net, {.variant = v}));
 }
 
 TEST(ModesTest, PaperVariantThirdGearReproducesTable2) {
-  const auto m = dct_modes(3, InertiaVariant::paper);
+  const auto m = dual_clutch_modes(3, InertiaVariant::paper);
   ASSERT_EQ(m.size(), 6U);
   EXPECT_TRUE(m[0].rigid);
   EXPECT_NEAR(m[0].frequency, 0.0, 1e-9);
@@ -54,7 +54,7 @@ TEST(ModesTest, ConsistentVariantMatchesRegressionFile) {
     std::istringstream ss(line);
     int gear = 0;
     ss >> gear;
-    const auto m = dct_modes(gear, InertiaVariant::consistent);
+    const auto m = dual_clutch_modes(gear, InertiaVariant::consistent);
     for (std::size_t k = 1; k < 6; ++k) {
       double f = 0.0, z = 0.0;
       ss >> f >> z;
@@ -100,7 +100,7 @@ TEST(ModesTest, GearRatioAtShaftEndEqualsMeshReduction) {
 }
 
 TEST(ModesTest, DampingDefinitionsAgreeWhenLight) {
-  const auto m = dct_modes(3, InertiaVariant::paper);
+  const auto m = dual_clutch_modes(3, InertiaVariant::paper);
   for (std::size_t k = 1; k < m.size(); ++k) {
     const double zp = m[k].damping_paper;
     // ζ_usual = ζ_paper / sqrt(1 + ζ_paper²)
@@ -110,8 +110,8 @@ TEST(ModesTest, DampingDefinitionsAgreeWhenLight) {
 
 TEST(ModesTest, SensitivitiesMatchFiniteDifferences) {
   for (const auto v : {InertiaVariant::consistent, InertiaVariant::paper}) {
-    const dct::Parameters p;
-    const Network net = dct::gear_network(p, 2);
+    const dual_clutch::Parameters p;
+    const Network net = dual_clutch::gear_network(p, 2);
     const LinearModel lin = assemble(net, {.variant = v});
     const auto m = modes(lin);
     const Eigen::MatrixXcd s = inertia_sensitivities(net, lin, m, v);
@@ -150,7 +150,7 @@ TEST(ModesTest, RejectsBadNetworksNamingTheField) {
   net.meshes = {{"A", "B", 2.0, false}, {"B", "A", 0.5, false}};
   EXPECT_THAT([&] { (void)assemble(net); },
               testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("cycle")));
-  EXPECT_THAT([] { (void)dct::gear_network(dct::Parameters{}, 7); },
+  EXPECT_THAT([] { (void)dual_clutch::gear_network(dual_clutch::Parameters{}, 7); },
               testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("gear = 7")));
 }
 

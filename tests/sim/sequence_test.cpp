@@ -1,29 +1,29 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// A shift sequence 1 -> 6 through dct::simulate_sequence: every shift completes (the on-coming
-// clutch locks, the off-going one releases, inside the shift window) and after each lock-up the
-// engine turns i1·i2 of the new gear times faster than the differential.
+// A shift sequence 1 -> 6 through dual_clutch::simulate_sequence: every shift completes (the
+// on-coming clutch locks, the off-going one releases, inside the shift window) and after each
+// lock-up the engine turns i1·i2 of the new gear times faster than the differential.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <numbers>
 
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 
 namespace sift::sim {
 namespace {
 
 TEST(SequenceTest, OneToSixLocksEveryGearWithTheRightRatio) {
-  const dct::Parameters p;
+  const dual_clutch::Parameters p;
   const std::vector<int> gears = {1, 2, 3, 4, 5, 6};
-  const double len = dct::shift_duration(p);
+  const double len = dual_clutch::shift_duration(p);
   std::vector<double> starts;
   for (std::size_t k = 0; k + 1 < gears.size(); ++k) {
     starts.push_back(0.5 + static_cast<double>(k) * (len + 0.9));
   }
-  const Drive d = dct::drive(p, 1500.0);
+  const Drive d = dual_clutch::drive(p, 1500.0);
   SolverOptions o{.t_end = starts.back() + len + 0.9, .output_rate = 1000.0};
-  const SimResult r = dct::simulate_sequence(p, gears, starts, d, o);
+  const SimResult r = dual_clutch::simulate_sequence(p, gears, starts, d, o);
   ASSERT_TRUE(r.ok()) << r.message;
   ASSERT_EQ(r.rows(), static_cast<std::size_t>(std::round(o.t_end * 1000.0)) + 1);
   for (std::size_t k = 1; k < r.rows(); ++k) ASSERT_NEAR(r.t[k] - r.t[k - 1], 1e-3, 1e-12);

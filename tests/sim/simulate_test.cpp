@@ -11,7 +11,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/modes.hpp"
 
 namespace sift::sim {
@@ -97,8 +97,8 @@ TEST(SimulateTest, CvodeAgreesWithFixedStepRk4) {
 TEST(SimulateTest, SteadyStateAmplitudeEqualsFrf) {
   // DCT gear 3 at a prescribed 1800 rpm: one harmonic (order 2, 60 Hz). After the transient
   // has decayed, the amplitude of θ2 − θ1 equals |FRF| · amplitude · T_E0.
-  const dct::Parameters p;
-  const Network net = dct::gear_network(p, 3);
+  const dual_clutch::Parameters p;
+  const Network net = dual_clutch::gear_network(p, 3);
   Drive d;
   d.torque.mean = 100.0;
   d.torque.harmonics = {{2.0, 0.1}};
@@ -125,7 +125,7 @@ TEST(SimulateTest, SteadyStateAmplitudeEqualsFrf) {
 }
 
 TEST(SimulateTest, SweepOutputsOnAnExactGrid) {
-  const dct::Scenario s = dct::benchmark_sweep(1.0);
+  const dual_clutch::Scenario s = dual_clutch::benchmark_sweep(1.0);
   EXPECT_EQ(s.network.absorbers.size(), 1U);
   const SimResult r = simulate(s.network, s.drive, s.options);
   ASSERT_TRUE(r.ok()) << r.message;
@@ -150,9 +150,9 @@ TEST(SimulateTest, SweepOutputsOnAnExactGrid) {
 }
 
 TEST(SimulateTest, TwoToThreeShiftLocksUpWithBoundedTorque) {
-  const dct::Parameters p;
+  const dual_clutch::Parameters p;
   const double ts = 0.5;
-  const Network net = dct::shift_network(p, 2, 3, ts);
+  const Network net = dual_clutch::shift_network(p, 2, 3, ts);
   Drive d;
   d.speed.rpm = 100.0 * 30.0 / std::numbers::pi;  // the paper's 100 rad/s
   SolverOptions o{.t_end = 2.5, .output_rate = 5000.0, .rtol = 1e-7, .atol = 1e-9};
@@ -189,10 +189,10 @@ TEST(SimulateTest, OnComingClutchLocksOnceWhenItsFillCapacityHoldsTheDrive) {
   // At a fill pressure whose capacity (452 N·m) exceeds the peak torque the clutch has to pass
   // (engine pulsation plus the lock-up shock), a 2 -> 3 shift is exactly two events: the
   // off-going clutch releases, the on-coming one locks and stays locked.
-  dct::Parameters p;
+  dual_clutch::Parameters p;
   p.clutch.pressure_fill = 3.0e5;
-  const Network net = dct::shift_network(p, 2, 3, 0.5);
-  const Drive d = dct::drive(p, 100.0 * 30.0 / std::numbers::pi);
+  const Network net = dual_clutch::shift_network(p, 2, 3, 0.5);
+  const Drive d = dual_clutch::drive(p, 100.0 * 30.0 / std::numbers::pi);
   const SolverOptions o{.t_end = 3.0, .output_rate = 2000.0};
   const SimResult r = simulate(net, d, o);
   ASSERT_TRUE(r.ok()) << r.message;
@@ -210,9 +210,9 @@ TEST(SimulateTest, StickSlipAtFillPressureIsPhysicalNotNumerical) {
   // lock-up shock and the firing pulses (100 N·m mean, 180 and 70 N·m harmonics): it sticks
   // and slips a dozen times before holding. The sequence is the model's, not the solver's:
   // the same events at the same times whatever the Baumgarte rate and the tolerances.
-  const dct::Parameters p;
-  const Network net = dct::shift_network(p, 2, 3, 0.5);
-  const Drive d = dct::drive(p, 100.0 * 30.0 / std::numbers::pi);
+  const dual_clutch::Parameters p;
+  const Network net = dual_clutch::shift_network(p, 2, 3, 0.5);
+  const Drive d = dual_clutch::drive(p, 100.0 * 30.0 / std::numbers::pi);
   const auto run = [&](double beta, double rtol) {
     const SolverOptions o{.t_end = 2.0,
                           .output_rate = 2000.0,

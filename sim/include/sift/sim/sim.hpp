@@ -2,8 +2,8 @@
 // Umbrella header of sift::sim.
 #pragma once
 
-#include "sift/sim/dct.hpp"
 #include "sift/sim/drive.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/modes.hpp"
 #include "sift/sim/network.hpp"
 #include "sift/sim/road_load.hpp"

@@ -12,7 +12,7 @@
 #include "sift/sim/network.hpp"
 #include "sift/sim/simulate.hpp"
 
-namespace sift::sim::dct {
+namespace sift::sim::dual_clutch {
 
 /// i1 (gearbox), i2 (active lay shaft to differential), i3 (idle lay shaft to differential).
 struct GearRatios {
@@ -96,4 +96,4 @@ struct Scenario {
                                           const std::vector<double>& shift_times,
                                           const Drive& drive, const SolverOptions& opts);
 
-}  // namespace sift::sim::dct
+}  // namespace sift::sim::dual_clutch

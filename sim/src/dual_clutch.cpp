@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 
 #include <cmath>
 #include <string>
 
 #include "check.hpp"
 
-namespace sift::sim::dct {
+namespace sift::sim::dual_clutch {
 
 using detail::require;
 
@@ -248,4 +248,4 @@ SimResult simulate_sequence(const Parameters& p, const std::vector<int>& gears,
   return all;
 }
 
-}  // namespace sift::sim::dct
+}  // namespace sift::sim::dual_clutch
