@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -322,6 +323,7 @@ struct NordsieckProbe {
   int count = 0;
 };
 thread_local NordsieckProbe* t_probe = nullptr;
+std::atomic<long> g_dense_fallbacks{0};  // over every integrator of the process
 
 int probing_linear_combination(int nv, sunrealtype* c, N_Vector* X, N_Vector z) {
   if (t_probe != nullptr && nv >= 1 && nv <= kMaxNordsieck) {
@@ -777,6 +779,7 @@ void CvodeIntegrator::dense(double t, int k, std::span<double> out) {
   d.combine(d.q + 1, c.data(), x.data(), d.dky.get());
   if (check && !std::equal(p, p + d.n, d.reference.begin())) {
     ++d.dense_fallbacks;
+    g_dense_fallbacks.fetch_add(1);
     d.nordsieck_on = false;
     std::copy(d.reference.begin(), d.reference.end(), out.begin());
     return;
@@ -785,6 +788,8 @@ void CvodeIntegrator::dense(double t, int k, std::span<double> out) {
 }
 
 long CvodeIntegrator::dense_fallbacks() const noexcept { return impl_->dense_fallbacks; }
+
+long CvodeIntegrator::total_dense_fallbacks() noexcept { return g_dense_fallbacks.load(); }
 
 std::span<const int> CvodeIntegrator::roots_found() const noexcept { return impl_->found; }
 

@@ -72,6 +72,9 @@ class CvodeIntegrator {
   void dense(double t, int k, std::span<double> out);
   /// How often the Nordsieck dense output disagreed with CVodeGetDky (0 when all is well).
   [[nodiscard]] long dense_fallbacks() const noexcept;
+  /// The same, summed over every integrator of the process so far (for tests of code that
+  /// keeps its integrator to itself, such as simulate()).
+  [[nodiscard]] static long total_dense_fallbacks() noexcept;
   /// Which event functions crossed zero at the last `root` outcome.
   [[nodiscard]] std::span<const int> roots_found() const noexcept;
   /// Counters accumulated over all resets.

@@ -118,15 +118,6 @@ Scenario sweep(const Parameters& p, int gear, double rpm_from, double rpm_to, do
   return s;
 }
 
-Scenario benchmark_sweep(double duration, double output_rate) {
-  Parameters p;
-  p.absorber.node = "J2";
-  p.absorber.tuning.scheme = TuningScheme::modified;
-  p.absorber.tuning.rpm_low = 1500.0;
-  p.absorber.tuning.rpm_high = 4500.0;
-  return sweep(p, 2, 1500.0, 4500.0, duration, output_rate);
-}
-
 double shift_duration(const Parameters& p) noexcept {
   return p.clutch.torque_phase + p.clutch.inertia_phase + p.clutch.apply_ramp;
 }

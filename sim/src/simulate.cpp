@@ -200,7 +200,6 @@ SimResult simulate(const Network& net, const Drive& drive, const SolverOptions& 
   r.stats.error_test_fails = s.error_test_fails;
   r.stats.nonlinear_iters = s.nonlinear_iters;
   r.stats.root_evals = s.root_evals;
-  r.stats.dense_fallbacks = cv.dense_fallbacks();
   const auto reached = static_cast<Eigen::Index>(r.t.size());
   r.theta.conservativeResize(reached, ni);
   r.omega.conservativeResize(reached, ni);
@@ -276,7 +275,6 @@ void append(SimResult& r, const SimResult& more) {
   r.stats.root_evals += more.stats.root_evals;
   r.stats.events += more.stats.events;
   r.stats.reinits += more.stats.reinits;
-  r.stats.dense_fallbacks += more.stats.dense_fallbacks;
 }
 
 }  // namespace sift::sim

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // sim benchmarks. BM_Sim_Sweep30s is the figure of docs/performance.md: a 30 s engine sweep
-// (1500 -> 4500 rpm, 2nd gear, absorber on J2 in the modified scheme: dual_clutch::benchmark_sweep)
+// (1500 -> 4500 rpm, 2nd gear, absorber on J2 in the modified scheme, as `sift bench sim`)
 // with output at 10 kHz; counters: real-time factor and RHS / Jacobian evaluations per
 // simulated second. BM_Sim_SweepShort is a 0.25 s version cheap enough for the ctest smoke run.
 #include <benchmark/benchmark.h>
@@ -12,7 +12,10 @@ namespace {
 using namespace sift::sim;
 
 void run_sweep(benchmark::State& state, double seconds) {
-  const dual_clutch::Scenario s = dual_clutch::benchmark_sweep(seconds);
+  dual_clutch::Parameters p;
+  p.absorber.node = "J2";
+  p.absorber.tuning = {.scheme = TuningScheme::modified, .rpm_low = 1500.0, .rpm_high = 4500.0};
+  const dual_clutch::Scenario s = dual_clutch::sweep(p, 2, 1500.0, 4500.0, seconds, 10000.0);
   SolverStats stats;
   for (auto _ : state) {
     SimResult r = simulate(s.network, s.drive, s.options);

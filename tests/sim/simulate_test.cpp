@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "../../sim/src/cvode_solver.hpp"
 #include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/modes.hpp"
 
@@ -125,8 +126,13 @@ TEST(SimulateTest, SteadyStateAmplitudeEqualsFrf) {
 }
 
 TEST(SimulateTest, SweepOutputsOnAnExactGrid) {
-  const dual_clutch::Scenario s = dual_clutch::benchmark_sweep(1.0);
+  // The sweep of docs/performance.md (`sift bench sim`, BM_Sim_Sweep*), 1 s of it.
+  dual_clutch::Parameters p;
+  p.absorber.node = "J2";
+  p.absorber.tuning = {.scheme = TuningScheme::modified, .rpm_low = 1500.0, .rpm_high = 4500.0};
+  const dual_clutch::Scenario s = dual_clutch::sweep(p, 2, 1500.0, 4500.0, 1.0, 10000.0);
   EXPECT_EQ(s.network.absorbers.size(), 1U);
+  const long fallbacks_before = detail::CvodeIntegrator::total_dense_fallbacks();
   const SimResult r = simulate(s.network, s.drive, s.options);
   ASSERT_TRUE(r.ok()) << r.message;
   ASSERT_EQ(r.rows(), 10001U);
@@ -137,7 +143,7 @@ TEST(SimulateTest, SweepOutputsOnAnExactGrid) {
   EXPECT_NEAR(r.omega(r.omega.rows() - 1, 0), 4500.0 * std::numbers::pi / 30.0, 5.0);
   EXPECT_TRUE(r.theta.allFinite() && r.accel.allFinite());
   // The rows came from CVODE's Nordsieck vectors, checked against CVodeGetDky on the way.
-  EXPECT_EQ(r.stats.dense_fallbacks, 0);
+  EXPECT_EQ(detail::CvodeIntegrator::total_dense_fallbacks() - fallbacks_before, 0);
   const Channels ch = channels(r);
   EXPECT_EQ(ch.names.front(), "time_s");
   EXPECT_EQ(ch.names[1], "theta_J1");

@@ -80,10 +80,6 @@ struct Scenario {
 [[nodiscard]] Scenario sweep(const Parameters& p, int gear, double rpm_from, double rpm_to,
                              double duration, double output_rate);
 
-/// The sweep of docs/performance.md (benchmark and tests): 2nd gear, 1500 -> 4500 rpm over
-/// `duration`, the absorber on J2 in the modified scheme, default solver tolerances.
-[[nodiscard]] Scenario benchmark_sweep(double duration, double output_rate = 10000.0);
-
 /// Total duration of one shift (torque phase + inertia phase + apply ramp), s.
 [[nodiscard]] double shift_duration(const Parameters& p) noexcept;
 

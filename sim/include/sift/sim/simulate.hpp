@@ -46,9 +46,6 @@ enum class Status {
 struct SolverStats {
   long steps = 0, rhs_evals = 0, jac_evals = 0, error_test_fails = 0, nonlinear_iters = 0,
        root_evals = 0, events = 0, reinits = 0;
-  /// Times the dense output made from CVODE's Nordsieck vectors disagreed with CVodeGetDky
-  /// and was switched off (0 on the SUNDIALS Sift was written against; see cvode_solver.hpp).
-  long dense_fallbacks = 0;
 };
 
 /// A clutch stick/slip change.
