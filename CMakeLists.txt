@@ -25,6 +25,11 @@ if(SIFT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   endif()
 endif()
 
+# ON because Debian's SUNDIALS is built at -O0: sim hands CVODE Sift's own vector operations,
+# dense LU and dense output (sim/src/cvode/). OFF: SUNDIALS' own throughout, for an optimised
+# SUNDIALS (preset plain-sundials, `make plain-sundials`).
+option(SIFT_CVODE_WORKAROUNDS "Sift's vector ops, dense LU and dense output for a -O0 SUNDIALS" ON)
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

@@ -3,6 +3,7 @@
 #   make study  the paper's whole study into build/study (sift study; under a minute)
 #   make test   install, build Release, run the whole test suite through ctest
 #   make asan   the test suite under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make plain-sundials  the sim tests with SUNDIALS' own kernels (SIFT_CVODE_WORKAROUNDS=OFF)
 #   make format / format-check, make fuzz, make bench, make clean
 # Packages come from .ci/packages.txt (the one list; .ci/run reads it too).
 JOBS ?= $(shell nproc)
@@ -11,7 +12,7 @@ FUZZ_SECONDS ?= 60
 SIFT := build/release/bin/sift
 FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null | grep -v '^tests/include_check/bad_tree/')
 
-.PHONY: all deps configure build demo study test asan format format-check fuzz bench clean
+.PHONY: all deps configure build demo study test asan plain-sundials format format-check fuzz bench clean
 
 all: build
 
@@ -37,6 +38,13 @@ asan: deps
 	cmake --preset asan $(CMAKE_ARGS)
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS)
+
+# sim_tests only (no CLI, benchmarks or samples), on SUNDIALS' serial vector, SUNLinSol_Dense and
+# CVodeGetDky instead of Sift's workarounds for Debian's -O0 build of SUNDIALS.
+plain-sundials: deps
+	cmake --preset plain-sundials $(CMAKE_ARGS)
+	cmake --build --preset plain-sundials -j $(JOBS)
+	ctest --preset plain-sundials -j $(JOBS)
 
 format:
 	clang-format -i $(FORMAT_FILES)

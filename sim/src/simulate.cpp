@@ -14,7 +14,7 @@
 #endif
 
 #include "check.hpp"
-#include "cvode_solver.hpp"
+#include "cvode/integrator.hpp"
 #include "model.hpp"
 
 namespace sift::sim {

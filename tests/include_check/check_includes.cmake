@@ -5,7 +5,8 @@
 #   cli/io/ nothing of Sift's libraries, plot, pipeline, study, app; cli/plot/ nothing above io;
 #   cli/pipeline/ nothing of study/, app/; cli/study/ nothing of app/;
 #   no public header (*/include/**) includes fftw3.h, a SUNDIALS header, sndfile.h or cairo;
-#   fftw3.h appears in one source file of fft/ only, SUNDIALS headers in one source file of sim/ only,
+#   fftw3.h appears in one source file of fft/ only; SUNDIALS headers appear only in sim/src/cvode/,
+#   and CVODE's own (cvode/cvode*.h) in one source file there (the integrator);
 #   sndfile.h only in cli/io/src, cairo only in cli/plot/src, CLI11 in two files of cli/app only.
 # Usage: cmake -DROOT=<tree> -P check_includes.cmake
 if(NOT ROOT)
@@ -64,7 +65,36 @@ function(count_includers module re max what)
   set(violations "${violations}" PARENT_SCOPE)
 endfunction()
 count_includers(fft "fftw3\\.h" 1 "fftw3.h")
-count_includers(sim "${sundials_re}" 1 "SUNDIALS")
+
+# SUNDIALS stays in sim/src/cvode/ (the integrator and the workarounds that fill SUNDIALS' ops
+# tables), and only one file includes CVODE itself. A quoted include that names a file next to
+# the includer ("cvode/integrator.hpp" from sim/src/) is Sift's own, not SUNDIALS'.
+file(GLOB_RECURSE sim_files ${ROOT}/sim/*.hpp ${ROOT}/sim/*.cpp ${ROOT}/sim/*.h)
+set(cvode_users "")
+foreach(f ${sim_files})
+  get_filename_component(dir ${f} DIRECTORY)
+  file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include")
+  foreach(line ${lines})
+    if(NOT line MATCHES "[<\"](${sundials_re}[^>\"]*)[>\"]")
+      continue()
+    endif()
+    set(header ${CMAKE_MATCH_1})
+    if(line MATCHES "\"" AND EXISTS ${dir}/${header})
+      continue()
+    endif()
+    if(NOT f MATCHES "/sim/src/cvode/[^/]+$")
+      list(APPEND violations "${f}: SUNDIALS header outside sim/src/cvode/: '${line}'")
+    endif()
+    if(header MATCHES "^cvode/")
+      list(APPEND cvode_users ${f})
+    endif()
+  endforeach()
+endforeach()
+list(REMOVE_DUPLICATES cvode_users)
+list(LENGTH cvode_users n)
+if(n GREATER 1)
+  list(APPEND violations "CVODE's headers are included by ${n} files (at most 1): ${cvode_users}")
+endif()
 count_includers(cli "CLI/" 2 "CLI11")
 count_includers(cli "sndfile" 2 "libsndfile")
 count_includers(cli "cairo" 1 "cairo")

@@ -1,17 +1,19 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// The integrator adapter's own vector kernels and dense LU (cvode_solver.cpp, used because
-// Debian's SUNDIALS is built without optimisation) against SUNDIALS' serial vector and
-// SUNLinSol_Dense: a forced, damped spring chain integrated both ways agrees to the tolerance,
-// on the compile-time-sized path (2n = 14) and on the general one (2n = 40); and the dense
-// output made from CVODE's Nordsieck vectors against CVodeGetDky itself, bit for bit.
-#include "../../sim/src/cvode_solver.hpp"
-
+// The integrator adapter's own vector kernels and dense LU (sim/src/cvode/vector_ops.cpp and
+// dense_lu.cpp, used because Debian's SUNDIALS is built without optimisation) against SUNDIALS'
+// serial vector and SUNLinSol_Dense: a forced, damped spring chain integrated both ways agrees
+// to the tolerance, on the compile-time-sized path (2n = 14) and on the general one (2n = 40);
+// and the dense output made from CVODE's Nordsieck vectors (dense_output.cpp) against
+// CVodeGetDky itself, bit for bit. A build with SIFT_CVODE_WORKAROUNDS=OFF has none of the
+// three, so there both runs of each comparison would be SUNDIALS' own: the tests are skipped.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <span>
 #include <vector>
+
+#include "../../sim/src/cvode/integrator.hpp"
 
 namespace sift::sim::detail {
 namespace {
@@ -124,17 +126,28 @@ void expect_nordsieck_is_get_dky(std::size_t n) {
   EXPECT_EQ(differ, 0U) << "of " << fast.size() << " values";
 }
 
+constexpr const char* kNoWorkarounds =
+    "built with SIFT_CVODE_WORKAROUNDS=OFF: SUNDIALS' own kernels only, nothing to compare";
+
 TEST(CvodeSolverTest, NordsieckDenseOutputIsGetDkyBitForBitOnFixedSizePath) {
+  if (!CvodeIntegrator::workarounds_built()) GTEST_SKIP() << kNoWorkarounds;
   expect_nordsieck_is_get_dky(7);
 }
 
 TEST(CvodeSolverTest, NordsieckDenseOutputIsGetDkyBitForBitOnGeneralPath) {
+  if (!CvodeIntegrator::workarounds_built()) GTEST_SKIP() << kNoWorkarounds;
   expect_nordsieck_is_get_dky(20);
 }
 
-TEST(CvodeSolverTest, FastKernelsAgreeWithSundialsOwnOnFixedSizePath) { expect_agree(7); }
+TEST(CvodeSolverTest, FastKernelsAgreeWithSundialsOwnOnFixedSizePath) {
+  if (!CvodeIntegrator::workarounds_built()) GTEST_SKIP() << kNoWorkarounds;
+  expect_agree(7);
+}
 
-TEST(CvodeSolverTest, FastKernelsAgreeWithSundialsOwnOnGeneralPath) { expect_agree(20); }
+TEST(CvodeSolverTest, FastKernelsAgreeWithSundialsOwnOnGeneralPath) {
+  if (!CvodeIntegrator::workarounds_built()) GTEST_SKIP() << kNoWorkarounds;
+  expect_agree(20);
+}
 
 }  // namespace
 }  // namespace sift::sim::detail

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "../../sim/src/cvode_solver.hpp"
+#include "../../sim/src/cvode/integrator.hpp"
 #include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/modes.hpp"
 

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // A thin RAII adapter over CVODE (BDF, dense direct linear solver, optional analytic Jacobian,
-// root finding). No SUNDIALS type appears here; cvode_solver.cpp is the only file of the
-// project that includes SUNDIALS headers.
+// root finding). No SUNDIALS type appears here. SUNDIALS headers appear only in this folder
+// (sim/src/cvode/), and integrator.cpp is the only file that calls CVODE. Built with
+// SIFT_CVODE_WORKAROUNDS (the default), the integrator hands CVODE Sift's own vector
+// operations (vector_ops.hpp), dense LU (dense_lu.hpp) and dense output (dense_output.hpp), for
+// Debian's SUNDIALS is built without optimisation; without it, SUNDIALS' own throughout.
 #pragma once
 
 #include <cstddef>
@@ -36,11 +39,13 @@ struct IntegratorOptions {
   std::size_t roots = 0;  ///< number of event functions (all fall-through-zero only)
   /// Sift's own vector kernels and dense LU (partial pivoting, as SUNLinSol_Dense) in place of
   /// SUNDIALS' serial ones, which Debian builds without optimisation; false = SUNDIALS' own.
+  /// Without effect in a build with SIFT_CVODE_WORKAROUNDS=OFF (SUNDIALS' own always).
   bool fast_kernels = true;
   /// Dense output evaluated here from CVODE's own Nordsieck history (the vectors its
   /// CVodeGetDky combines, captured once), in the same operations, so the values are the
   /// same bits as CVodeGetDky's; it only skips that function's -O0 overhead at every output
-  /// row. Needs fast_kernels; checked against CVodeGetDky regularly (see dense()).
+  /// row. Needs fast_kernels; checked against CVodeGetDky regularly (see dense()). Without
+  /// effect in a build with SIFT_CVODE_WORKAROUNDS=OFF (CVodeGetDky always).
   bool nordsieck_dense_output = true;
   /// Steps between linear-solver setups (CVodeSetLSetupFrequency; CVODE's default is 20).
   /// On this problem the Newton matrix I − γJ barely changes between setups (constant h at
@@ -75,6 +80,9 @@ class CvodeIntegrator {
   /// The same, summed over every integrator of the process so far (for tests of code that
   /// keeps its integrator to itself, such as simulate()).
   [[nodiscard]] static long total_dense_fallbacks() noexcept;
+  /// Whether this build has the workarounds for an unoptimised SUNDIALS
+  /// (SIFT_CVODE_WORKAROUNDS): Sift's vector ops, dense LU and Nordsieck dense output.
+  [[nodiscard]] static bool workarounds_built() noexcept;
   /// Which event functions crossed zero at the last `root` outcome.
   [[nodiscard]] std::span<const int> roots_found() const noexcept;
   /// Counters accumulated over all resets.

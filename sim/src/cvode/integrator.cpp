@@ -1,0 +1,383 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The only file that calls CVODE. Written against SUNDIALS 6.4.1; differences of 7.x are
+// guarded by SUNDIALS_VERSION_MAJOR. C callbacks never let an exception through: they store it
+// and return -1 (unrecoverable), and step() rethrows it. With SIFT_CVODE_WORKAROUNDS the
+// vectors, the matrix, the linear solver and the dense output are Sift's (vector_ops.hpp,
+// dense_lu.hpp, dense_output.hpp); without it, SUNDIALS' own.
+#include "integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_config.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#if SIFT_CVODE_WORKAROUNDS
+#include <optional>
+
+#include "dense_lu.hpp"
+#include "dense_output.hpp"
+#include "vector_ops.hpp"
+#endif
+
+namespace sift::sim::detail {
+
+namespace {
+
+struct ContextDeleter {
+  void operator()(SUNContext c) const noexcept { SUNContext_Free(&c); }
+};
+struct VectorDeleter {
+  void operator()(N_Vector v) const noexcept { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix m) const noexcept { SUNMatDestroy(m); }
+};
+struct SolverDeleter {
+  void operator()(SUNLinearSolver s) const noexcept { SUNLinSolFree(s); }
+};
+struct CvodeDeleter {
+  void operator()(void* mem) const noexcept { CVodeFree(&mem); }
+};
+
+std::string flag_name(long flag) {
+  char* raw = CVodeGetReturnFlagName(flag);
+  std::string s = raw != nullptr ? raw : "unknown flag";
+  std::free(raw);  // CVodeGetReturnFlagName returns malloc'ed memory
+  return s;
+}
+
+Status status_of(int flag) {
+  switch (flag) {
+    case CV_TOO_MUCH_WORK:
+      return Status::too_much_work;
+    case CV_TOO_MUCH_ACC:
+      return Status::too_much_accuracy;
+    case CV_ERR_FAILURE:
+      return Status::error_test_failure;
+    case CV_CONV_FAILURE:
+      return Status::convergence_failure;
+    case CV_RHSFUNC_FAIL:
+    case CV_FIRST_RHSFUNC_ERR:
+    case CV_REPTD_RHSFUNC_ERR:
+    case CV_UNREC_RHSFUNC_ERR:
+      return Status::rhs_failure;
+    default:
+      return Status::other_failure;
+  }
+}
+
+}  // namespace
+
+struct CvodeIntegrator::Impl {
+  OdeSystem& sys;
+  std::size_t n;
+  IntegratorOptions opts;
+  std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y, dky;
+  std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A;
+  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> LS;
+  std::unique_ptr<void, CvodeDeleter> mem;
+  std::exception_ptr error;
+  std::string message;
+  Status status = Status::success;
+  std::vector<int> found;
+#if SIFT_CVODE_WORKAROUNDS
+  std::optional<NordsieckOutput> nordsieck;  // dense output y(t) from CVODE's Nordsieck array
+#endif
+  SolverStats past;  // counters of earlier runs (CVodeReInit resets CVODE's own)
+  double t = 0.0;
+  double tstop = std::numeric_limits<double>::quiet_NaN();  // the stop time CVODE holds
+  bool initialised = false;
+
+  Impl(OdeSystem& s, std::size_t size, const IntegratorOptions& o) : sys(s), n(size), opts(o) {}
+
+  void check(int flag, const char* what) const {
+    if (flag < 0)
+      throw std::runtime_error(std::string("sim: ") + what + " failed: " + flag_name(flag));
+  }
+
+  void get_dky(double at, int k) const {
+    check(CVodeGetDky(mem.get(), at, k, dky.get()), "CVodeGetDky");
+  }
+#if SIFT_CVODE_WORKAROUNDS
+  /// The Nordsieck dense output's questions, answered by CVODE.
+  struct Dky final : DkySource {
+    const Impl& d;
+    explicit Dky(const Impl& i) : d(i) {}
+    void get_dky(double t) override { d.get_dky(t, 0); }
+    void last_step(double& tn, double& h, int& q) override {
+      d.check(CVodeGetCurrentTime(d.mem.get(), &tn), "CVodeGetCurrentTime");
+      d.check(CVodeGetLastStep(d.mem.get(), &h), "CVodeGetLastStep");
+      d.check(CVodeGetLastOrder(d.mem.get(), &q), "CVodeGetLastOrder");
+    }
+  };
+#endif
+
+  std::span<double> view(N_Vector v) const { return {N_VGetArrayPointer(v), n}; }
+
+  static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      self->sys.rhs(t, self->view(y), self->view(ydot));
+      return 0;
+    } catch (...) {
+      self->error = std::current_exception();
+      return -1;
+    }
+  }
+  static int jac_cb(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* data,
+                    N_Vector /*t1*/, N_Vector /*t2*/, N_Vector /*t3*/) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      self->sys.jacobian(t, self->view(y), {SUNDenseMatrix_Data(J), self->n * self->n});
+      return 0;
+    } catch (...) {
+      self->error = std::current_exception();
+      return -1;
+    }
+  }
+  static int root_cb(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      self->sys.roots(t, self->view(y), {g, self->opts.roots});
+      return 0;
+    } catch (...) {
+      self->error = std::current_exception();
+      return -1;
+    }
+  }
+#if SUNDIALS_VERSION_MAJOR >= 7
+  static void err_cb(int /*line*/, const char* func, const char* /*file*/, const char* msg,
+                     SUNErrCode /*code*/, void* data, SUNContext /*ctx*/) {
+    auto* self = static_cast<Impl*>(data);
+    self->message = std::string(func != nullptr ? func : "") + ": " + (msg != nullptr ? msg : "");
+  }
+#else
+  static void err_cb(int /*code*/, const char* module, const char* function, char* msg,
+                     void* data) {
+    auto* self = static_cast<Impl*>(data);
+    self->message = std::string(module != nullptr ? module : "") +
+                    "::" + (function != nullptr ? function : "") + ": " +
+                    (msg != nullptr ? msg : "");
+  }
+#endif
+
+  void accumulate() {
+    if (!initialised) return;
+    const SolverStats s = current();
+    past.steps += s.steps;
+    past.rhs_evals += s.rhs_evals;
+    past.jac_evals += s.jac_evals;
+    past.error_test_fails += s.error_test_fails;
+    past.nonlinear_iters += s.nonlinear_iters;
+    past.root_evals += s.root_evals;
+  }
+
+  [[nodiscard]] SolverStats current() const {
+    SolverStats s;
+    long v = 0;
+    void* m = mem.get();
+    if (CVodeGetNumSteps(m, &v) == CV_SUCCESS) s.steps = v;
+    if (CVodeGetNumRhsEvals(m, &v) == CV_SUCCESS) s.rhs_evals = v;
+    if (CVodeGetNumLinRhsEvals(m, &v) == CV_SUCCESS) s.rhs_evals += v;
+    if (CVodeGetNumJacEvals(m, &v) == CV_SUCCESS) s.jac_evals = v;
+    if (CVodeGetNumErrTestFails(m, &v) == CV_SUCCESS) s.error_test_fails = v;
+    if (CVodeGetNumNonlinSolvIters(m, &v) == CV_SUCCESS) s.nonlinear_iters = v;
+    if (CVodeGetNumGEvals(m, &v) == CV_SUCCESS) s.root_evals = v;
+    return s;
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, std::size_t size, const IntegratorOptions& opts)
+    : impl_(std::make_unique<Impl>(sys, size, opts)) {
+  auto& d = *impl_;
+  SUNContext ctx = nullptr;
+#if SUNDIALS_VERSION_MAJOR >= 7
+  if (SUNContext_Create(SUN_COMM_NULL, &ctx) != 0)
+    throw std::runtime_error("sim: SUNContext_Create failed");
+#else
+  if (SUNContext_Create(nullptr, &ctx) != 0)
+    throw std::runtime_error("sim: SUNContext_Create failed");
+#endif
+  d.ctx.reset(ctx);
+#if SUNDIALS_VERSION_MAJOR >= 7
+  SUNContext_ClearErrHandlers(ctx);
+  SUNContext_PushErrHandler(ctx, &Impl::err_cb, &d);
+#endif
+  const auto n = static_cast<sunindextype>(size);
+  d.y.reset(N_VNew_Serial(n, ctx));
+  if (!d.y) throw std::runtime_error("sim: N_VNew_Serial failed");
+#if SIFT_CVODE_WORKAROUNDS
+  if (opts.fast_kernels) use_fast_vector_ops(d.y.get());  // before CVodeInit clones it
+#endif
+  d.dky.reset(N_VClone(d.y.get()));
+  if (!d.dky) throw std::runtime_error("sim: N_VClone failed");
+  N_VConst(0.0, d.y.get());
+  d.mem.reset(CVodeCreate(CV_BDF, ctx));
+  if (!d.mem) throw std::runtime_error("sim: CVodeCreate failed");
+#if SUNDIALS_VERSION_MAJOR < 7
+  d.check(CVodeSetErrHandlerFn(d.mem.get(), &Impl::err_cb, &d), "CVodeSetErrHandlerFn");
+#endif
+  d.check(CVodeInit(d.mem.get(), &Impl::rhs_cb, 0.0, d.y.get()), "CVodeInit");
+  d.check(CVodeSetUserData(d.mem.get(), &d), "CVodeSetUserData");
+  d.check(CVodeSStolerances(d.mem.get(), opts.rtol, opts.atol), "CVodeSStolerances");
+  d.check(CVodeSetMaxNumSteps(d.mem.get(), opts.max_steps), "CVodeSetMaxNumSteps");
+  if (opts.max_step > 0.0) d.check(CVodeSetMaxStep(d.mem.get(), opts.max_step), "CVodeSetMaxStep");
+  d.check(CVodeSetStabLimDet(d.mem.get(), opts.stability_limit_detection ? SUNTRUE : SUNFALSE),
+          "CVodeSetStabLimDet");
+  d.A.reset(SUNDenseMatrix(n, n, ctx));
+#if SIFT_CVODE_WORKAROUNDS
+  if (d.A && opts.fast_kernels) use_fast_matrix_ops(d.A.get());
+  d.LS.reset(opts.fast_kernels ? make_dense_lu(ctx, size)
+                               : SUNLinSol_Dense(d.y.get(), d.A.get(), ctx));
+#else
+  d.LS.reset(SUNLinSol_Dense(d.y.get(), d.A.get(), ctx));
+#endif
+  if (!d.A || !d.LS) throw std::runtime_error("sim: dense matrix/solver creation failed");
+  d.check(CVodeSetLinearSolver(d.mem.get(), d.LS.get(), d.A.get()), "CVodeSetLinearSolver");
+  if (opts.lsetup_frequency > 0) {
+    d.check(CVodeSetLSetupFrequency(d.mem.get(), opts.lsetup_frequency), "CVodeSetLSetupFrequency");
+  }
+#if SIFT_CVODE_WORKAROUNDS
+  if (opts.fast_kernels && opts.nordsieck_dense_output) d.nordsieck.emplace(d.dky.get(), size);
+#endif
+  if (opts.analytic_jacobian) d.check(CVodeSetJacFn(d.mem.get(), &Impl::jac_cb), "CVodeSetJacFn");
+  if (opts.roots > 0) {
+    d.check(CVodeRootInit(d.mem.get(), static_cast<int>(opts.roots), &Impl::root_cb),
+            "CVodeRootInit");
+    std::vector<int> dir(opts.roots, -1);  // only falls through zero are events
+    d.check(CVodeSetRootDirection(d.mem.get(), dir.data()), "CVodeSetRootDirection");
+    d.check(CVodeSetNoInactiveRootWarn(d.mem.get()), "CVodeSetNoInactiveRootWarn");
+    d.found.assign(opts.roots, 0);
+  }
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::reset(double t0, std::span<const double> y0) {
+  auto& d = *impl_;
+  if (y0.size() != d.n) throw std::invalid_argument("sim: state size mismatch");
+  std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(d.y.get()));
+  d.accumulate();
+  d.check(CVodeReInit(d.mem.get(), t0, d.y.get()), "CVodeReInit");
+  d.tstop = std::numeric_limits<double>::quiet_NaN();  // set it again after a restart
+  d.t = t0;
+  d.initialised = true;
+}
+
+StepOutcome CvodeIntegrator::step(double tstop) {
+  auto& d = *impl_;
+  if (tstop != d.tstop) {  // CVODE keeps it until it is reached or reset
+    d.check(CVodeSetStopTime(d.mem.get(), tstop), "CVodeSetStopTime");
+    d.tstop = tstop;
+  }
+  sunrealtype t = d.t;
+  const int flag = CVode(d.mem.get(), tstop, d.y.get(), &t, CV_ONE_STEP);
+#if SIFT_CVODE_WORKAROUNDS
+  if (d.nordsieck) d.nordsieck->new_step();
+#endif
+  if (d.error) {
+    std::exception_ptr e = d.error;
+    d.error = nullptr;
+    std::rethrow_exception(e);
+  }
+  d.t = t;
+  if (flag == CV_ROOT_RETURN) {
+    CVodeGetRootInfo(d.mem.get(), d.found.data());
+    return StepOutcome::root;
+  }
+  if (flag == CV_TSTOP_RETURN) {
+    d.tstop = std::numeric_limits<double>::quiet_NaN();  // CVODE has cleared it
+    return StepOutcome::stop;
+  }
+  if (flag >= 0) return StepOutcome::step;
+  d.status = status_of(flag);
+  d.message = flag_name(flag) + " at t = " + std::to_string(t) +
+              (d.message.empty() ? "" : " (" + d.message + ")");
+  return StepOutcome::failure;
+}
+
+double CvodeIntegrator::time() const noexcept { return impl_->t; }
+
+std::span<const double> CvodeIntegrator::state() const noexcept {
+  return {N_VGetArrayPointer(impl_->y.get()), impl_->n};
+}
+
+void CvodeIntegrator::dense(double t, int k, std::span<double> out) {
+  auto& d = *impl_;
+#if SIFT_CVODE_WORKAROUNDS
+  if (k == 0 && d.nordsieck) {
+    Impl::Dky source(d);
+    d.nordsieck->evaluate(t, source, out);
+    return;
+  }
+#endif
+  d.get_dky(t, k);
+  const double* p = N_VGetArrayPointer(d.dky.get());
+  std::copy(p, p + d.n, out.begin());
+}
+
+long CvodeIntegrator::dense_fallbacks() const noexcept {
+#if SIFT_CVODE_WORKAROUNDS
+  return impl_->nordsieck ? impl_->nordsieck->fallbacks() : 0;
+#else
+  return 0;
+#endif
+}
+
+long CvodeIntegrator::total_dense_fallbacks() noexcept {
+#if SIFT_CVODE_WORKAROUNDS
+  return NordsieckOutput::total_fallbacks();
+#else
+  return 0;
+#endif
+}
+
+bool CvodeIntegrator::workarounds_built() noexcept { return SIFT_CVODE_WORKAROUNDS != 0; }
+
+std::span<const int> CvodeIntegrator::roots_found() const noexcept { return impl_->found; }
+
+SolverStats CvodeIntegrator::stats() const {
+  SolverStats s = impl_->past;
+  if (impl_->initialised) {
+    const SolverStats c = impl_->current();
+    s.steps += c.steps;
+    s.rhs_evals += c.rhs_evals;
+    s.jac_evals += c.jac_evals;
+    s.error_test_fails += c.error_test_fails;
+    s.nonlinear_iters += c.nonlinear_iters;
+    s.root_evals += c.root_evals;
+  }
+  return s;
+}
+
+double CvodeIntegrator::last_step() const {
+  sunrealtype h = 0.0;
+  CVodeGetLastStep(impl_->mem.get(), &h);
+  return h;
+}
+
+int CvodeIntegrator::last_order() const {
+  int q = 0;
+  CVodeGetLastOrder(impl_->mem.get(), &q);
+  return q;
+}
+
+Status CvodeIntegrator::status() const noexcept { return impl_->status; }
+
+const std::string& CvodeIntegrator::message() const noexcept { return impl_->message; }
+
+}  // namespace sift::sim::detail
