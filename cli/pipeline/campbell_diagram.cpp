@@ -10,9 +10,9 @@
 
 namespace sift::cli {
 
-namespace dct = sim::dct;
+namespace dual_clutch = sim::dual_clutch;
 
-Campbell campbell(const dct::Parameters& p, const std::vector<int>& gears,
+Campbell campbell(const dual_clutch::Parameters& p, const std::vector<int>& gears,
                   const std::vector<double>& orders, double rpm_lo, double rpm_hi,
                   std::size_t points, sim::InertiaVariant variant) {
   Campbell c;
@@ -24,7 +24,7 @@ Campbell campbell(const dct::Parameters& p, const std::vector<int>& gears,
   }
   c.rpm.back() = rpm_hi;
   for (const int gear : gears) {
-    const sim::Network net = dct::gear_network(p, gear);
+    const sim::Network net = dual_clutch::gear_network(p, gear);
     const auto tf = sim::transient_frequencies(net, c.rpm, c.rpm, variant);
     int rigid = 0;
     for (const auto& m : sim::modes(sim::assemble(net, {.variant = variant, .rpm = rpm_lo}))) {

@@ -11,7 +11,7 @@
 
 #include "sift/io/table.hpp"
 #include "sift/plot/figure.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/network.hpp"
 
 namespace sift::cli {
@@ -38,9 +38,10 @@ struct Campbell {
 };
 
 /// `points` rpm values from rpm_lo to rpm_hi (>= 2), every gear in `gears`.
-[[nodiscard]] Campbell campbell(const sim::dct::Parameters& p, const std::vector<int>& gears,
-                                const std::vector<double>& orders, double rpm_lo, double rpm_hi,
-                                std::size_t points, sim::InertiaVariant variant);
+[[nodiscard]] Campbell campbell(const sim::dual_clutch::Parameters& p,
+                                const std::vector<int>& gears, const std::vector<double>& orders,
+                                double rpm_lo, double rpm_hi, std::size_t points,
+                                sim::InertiaVariant variant);
 /// Columns rpm, order_<o>_hz..., gear<g>_mode<m>_hz...
 [[nodiscard]] io::Table campbell_table(const Campbell& c);
 /// Fig. 15: the engine-order lines, every gear's natural frequencies over rpm, and the

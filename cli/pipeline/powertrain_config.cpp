@@ -19,7 +19,7 @@ namespace sift::cli {
 namespace {
 
 using nlohmann::json;
-namespace dct = sim::dct;
+namespace dual_clutch = sim::dual_clutch;
 
 /// Allowed range of a number.
 enum class Range { positive, non_negative, finite, unit_interval, slope };
@@ -213,15 +213,15 @@ void read_absorber(const Reader& rd, const json& j, sim::Absorber& a) {
 
 }  // namespace
 
-sim::dct::Parameters load_powertrain(const std::string& config) {
-  return config.empty() ? sim::dct::Parameters{} : read_powertrain_config(config);
+sim::dual_clutch::Parameters load_powertrain(const std::string& config) {
+  return config.empty() ? sim::dual_clutch::Parameters{} : read_powertrain_config(config);
 }
 
 std::string powertrain_source(const std::string& config) {
   return config.empty() ? std::string("built-in (Table 1-3)") : config;
 }
 
-dct::Parameters parse_powertrain_config(const std::string& text, const std::string& name) {
+dual_clutch::Parameters parse_powertrain_config(const std::string& text, const std::string& name) {
   json doc;
   try {
     doc = json::parse(text);
@@ -229,7 +229,7 @@ dct::Parameters parse_powertrain_config(const std::string& text, const std::stri
     throw InputError(fmt::format("{}: not valid JSON: {}", name, e.what()));
   }
   const Reader rd(name);
-  dct::Parameters p;
+  dual_clutch::Parameters p;
   if (!doc.is_object()) rd.fail("(top level)", "expected an object");
   rd.object(doc, "",
             {"inertias", "stiffnesses", "dampings", "gears", "road_load", "engine", "clutch",
@@ -262,7 +262,7 @@ dct::Parameters parse_powertrain_config(const std::string& text, const std::stri
       for (const char* key : {"i1", "i2", "i3"}) {
         if (!r.contains(key)) rd.fail(Reader::join(gp, key), "missing");
       }
-      dct::GearRatios ratios;
+      dual_clutch::GearRatios ratios;
       rd.field(r, gp, "i1", ratios.i1, Range::positive);
       rd.field(r, gp, "i2", ratios.i2, Range::positive);
       rd.field(r, gp, "i3", ratios.i3, Range::positive);
@@ -311,7 +311,7 @@ dct::Parameters parse_powertrain_config(const std::string& text, const std::stri
   return p;
 }
 
-dct::Parameters read_powertrain_config(const std::string& path) {
+dual_clutch::Parameters read_powertrain_config(const std::string& path) {
   io::check_readable(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open", path));
@@ -320,7 +320,7 @@ dct::Parameters read_powertrain_config(const std::string& path) {
   return parse_powertrain_config(ss.str(), path);
 }
 
-json powertrain_to_json(const dct::Parameters& p) {
+json powertrain_to_json(const dual_clutch::Parameters& p) {
   json gears = json::array();
   for (const auto& g : p.gears) gears.push_back({{"i1", g.i1}, {"i2", g.i2}, {"i3", g.i3}});
   json harmonics = json::array();
@@ -398,7 +398,7 @@ const char* variant_name(sim::InertiaVariant v) noexcept {
   return v == sim::InertiaVariant::paper ? "paper" : "consistent";
 }
 
-std::vector<int> parse_gears(const std::string& text, const dct::Parameters& p,
+std::vector<int> parse_gears(const std::string& text, const dual_clutch::Parameters& p,
                              const std::string& option) {
   const int count = static_cast<int>(p.gears.size());
   std::vector<int> out;
@@ -416,7 +416,8 @@ std::vector<int> parse_gears(const std::string& text, const dct::Parameters& p,
   return out;
 }
 
-void apply_absorber(const AbsorberArgs& args, dct::Parameters& p, double rpm_low, double rpm_high) {
+void apply_absorber(const AbsorberArgs& args, dual_clutch::Parameters& p, double rpm_low,
+                    double rpm_high) {
   auto& a = p.absorber;
   auto& t = a.tuning;
   if (args.scheme == "off") {

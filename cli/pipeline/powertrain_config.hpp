@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The powertrain configuration file (samples/dct_powertrain.json, installed as an example) read
-// into sift::sim::dct::Parameters, and the command-line options shared by the sim commands
+// into sift::sim::dual_clutch::Parameters, and the command-line options shared by the sim commands
 // (`modes`, `sensitivity`, `frf`, `simulate`, `campbell`, `bench sim`) that select or override
 // parts of it.
 //
@@ -14,7 +14,8 @@
 //               air_density, frontal_area, rolling_radius}        (sim::RoadLoad)
 //   engine     {mean_torque, harmonics: [{order, amplitude}], excitation: physical|paper_literal}
 //   clutch     {friction_coefficient, area, mean_radius, surfaces, hub_inertia, pressure_full,
-//               pressure_fill, torque_phase, inertia_phase, apply_ramp} (sim::dct::ClutchData)
+//               pressure_fill, torque_phase, inertia_phase, apply_ramp}
+//               (sim::dual_clutch::ClutchData)
 //   absorber   {name, node, inertia, damping,
 //               tuning: {scheme: fixed|follow|modified|table, frequency, order, rpm_low,
 //                        rpm_high, table: [[rpm, Hz], ...]}}
@@ -24,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/modes.hpp"
 #include "sift/sim/network.hpp"
 
@@ -32,12 +33,12 @@ namespace sift::cli {
 
 /// Reads and checks a configuration file. Throws InputError "FILE: json.path: problem" for
 /// unreadable files, malformed JSON, unknown keys, wrong types and values out of range.
-[[nodiscard]] sim::dct::Parameters read_powertrain_config(const std::string& path);
+[[nodiscard]] sim::dual_clutch::Parameters read_powertrain_config(const std::string& path);
 /// The same from text already in memory; `name` is used in the messages.
-[[nodiscard]] sim::dct::Parameters parse_powertrain_config(const std::string& text,
-                                                           const std::string& name);
+[[nodiscard]] sim::dual_clutch::Parameters parse_powertrain_config(const std::string& text,
+                                                                   const std::string& name);
 /// Parameters in the layout above (read_powertrain_config reads it back unchanged).
-[[nodiscard]] nlohmann::json powertrain_to_json(const sim::dct::Parameters& p);
+[[nodiscard]] nlohmann::json powertrain_to_json(const sim::dual_clutch::Parameters& p);
 
 // --- command-line options shared by the sim commands ---
 
@@ -47,14 +48,15 @@ struct PowertrainArgs {
   std::string variant = "consistent";
 };
 /// The parameters `config` names: the built-in Table 1-3 ones when empty, else the file's.
-[[nodiscard]] sim::dct::Parameters load_powertrain(const std::string& config);
+[[nodiscard]] sim::dual_clutch::Parameters load_powertrain(const std::string& config);
 /// What the outputs record as the configuration: the file, or "built-in (Table 1-3)".
 [[nodiscard]] std::string powertrain_source(const std::string& config);
 [[nodiscard]] sim::InertiaVariant variant_of(const std::string& name);
 [[nodiscard]] const char* variant_name(sim::InertiaVariant v) noexcept;
 
 /// "all" or a 1-based gear number of the configuration; throws InputError naming `option`.
-[[nodiscard]] std::vector<int> parse_gears(const std::string& text, const sim::dct::Parameters& p,
+[[nodiscard]] std::vector<int> parse_gears(const std::string& text,
+                                           const sim::dual_clutch::Parameters& p,
                                            const std::string& option);
 
 /// --absorber NODE, --scheme, --order, --freq: put the configuration's absorber on a node.
@@ -66,7 +68,7 @@ struct AbsorberArgs {
 };
 /// Applies the options to p.absorber; `rpm_low`/`rpm_high` set the modified scheme's range
 /// when > 0. Throws InputError for --scheme without --absorber and similar misuse.
-void apply_absorber(const AbsorberArgs& args, sim::dct::Parameters& p, double rpm_low = 0.0,
+void apply_absorber(const AbsorberArgs& args, sim::dual_clutch::Parameters& p, double rpm_low = 0.0,
                     double rpm_high = 0.0);
 
 /// An engine speed option: "R" (constant, ramp false) or "FROM:TO" in rpm, each > 0.

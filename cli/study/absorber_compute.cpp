@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "pipeline/errors.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/modes.hpp"
 #include "sift/sim/simulate.hpp"
 #include "study/absorber_study.hpp"
@@ -34,7 +34,7 @@ namespace sift::cli::study::absorber {
 
 namespace {
 
-namespace dct = sim::dct;
+namespace dual_clutch = sim::dual_clutch;
 
 // ---- Signal processing ----
 
@@ -165,7 +165,7 @@ double tone_amplitude(const std::vector<double>& t, const std::vector<double>& x
 
 // ---- Absorber configuration ----
 
-double dominant_order(const dct::Parameters& p) {
+double dominant_order(const dual_clutch::Parameters& p) {
   double best = -1.0, order = std::nan("");
   for (const auto& h : p.engine.harmonics) {
     if (h.amplitude > best) {
@@ -178,9 +178,9 @@ double dominant_order(const dct::Parameters& p) {
   return order;
 }
 
-dct::Parameters with_absorber(const dct::Parameters& base, Scheme s, const char* node, int gear,
-                              double order) {
-  dct::Parameters p = base;
+dual_clutch::Parameters with_absorber(const dual_clutch::Parameters& base, Scheme s,
+                                      const char* node, int gear, double order) {
+  dual_clutch::Parameters p = base;
   if (s == Scheme::none) {
     p.absorber.node.clear();
     return p;
@@ -224,9 +224,9 @@ sim::Coordinate coordinate_of(const std::string& shaft) {
 /// response to every harmonic from the linear model's frequency response (the absorber tuned
 /// to that speed), RMS² = mean over the sweep of sum_h |A_h T_E0 H(n_h rpm/60)|² / 2. It
 /// ignores the build-up time of lightly damped resonances, so it bounds what a slow sweep gives.
-double quasi_static_rms(const dct::Parameters& p, int gear, const std::string& shaft, double rpm_lo,
-                        double rpm_hi, std::size_t points) {
-  const sim::Network net = dct::gear_network(p, gear);
+double quasi_static_rms(const dual_clutch::Parameters& p, int gear, const std::string& shaft,
+                        double rpm_lo, double rpm_hi, std::size_t points) {
+  const sim::Network net = dual_clutch::gear_network(p, gear);
   const sim::Coordinate out = coordinate_of(shaft);
   double sum = 0.0;
   for (std::size_t i = 0; i < points; ++i) {
@@ -254,10 +254,10 @@ sim::SimResult checked(sim::SimResult r, const std::string& what) {
 
 /// The natural frequencies of `gear` with the absorber of `p` retuned along the sweep
 /// (time, rpm), the absorber's branch and where it couples with a neighbouring mode.
-Transient transient_of(const dct::Parameters& p, int gear, const std::vector<double>& time,
+Transient transient_of(const dual_clutch::Parameters& p, int gear, const std::vector<double>& time,
                        const std::vector<double>& rpm, const std::vector<double>& orders) {
   Transient out;
-  const sim::Network net = dct::gear_network(p, gear);
+  const sim::Network net = dual_clutch::gear_network(p, gear);
   out.tf = sim::transient_frequencies(net, time, rpm, kVariant);
   const auto cols = static_cast<std::size_t>(out.tf.frequency.cols());
   // The absorber's share of each mode's kinetic energy, per time (modes in the same order).
@@ -283,11 +283,11 @@ Transient transient_of(const dct::Parameters& p, int gear, const std::vector<dou
     out.branch_fraction.push_back(share[k][best]);
   }
   // Modes of the gear without the absorber, to name what the branch couples with.
-  dct::Parameters bare = p;
+  dual_clutch::Parameters bare = p;
   bare.absorber.node.clear();
   std::vector<double> bare_hz;
   for (const auto& m :
-       sim::modes(sim::assemble(dct::gear_network(bare, gear), {.variant = kVariant})))
+       sim::modes(sim::assemble(dual_clutch::gear_network(bare, gear), {.variant = kVariant})))
     bare_hz.push_back(m.frequency);  // index + 1 = mode number
   // A coupling point: the absorber's energy passes from one branch to its neighbour. Located
   // where the two shares are equal (linear interpolation between the two samples).
@@ -344,8 +344,9 @@ class Runner {
   Runner(Context& c, const Settings& st) : c_(c), st_(st) {}
 
   /// An engine sweep kRpmFrom -> kRpmTo in `gear`, reduced to the measured twists.
-  Run sweep(const dct::Parameters& p, int gear, const std::string& what) {
-    dct::Scenario s = dct::sweep(p, gear, kRpmFrom, kRpmTo, st_.duration, kOutputRate);
+  Run sweep(const dual_clutch::Parameters& p, int gear, const std::string& what) {
+    dual_clutch::Scenario s =
+        dual_clutch::sweep(p, gear, kRpmFrom, kRpmTo, st_.duration, kOutputRate);
     s.options.variant = kVariant;
     const auto t0 = std::chrono::steady_clock::now();
     const sim::SimResult r = checked(sim::simulate(s.network, s.drive, s.options), what);
@@ -377,7 +378,7 @@ struct Sweeps {
   }
 };
 
-Sweeps physical_sweeps(Runner& run, const dct::Parameters& base, double order) {
+Sweeps physical_sweeps(Runner& run, const dual_clutch::Parameters& base, double order) {
   Sweeps sw;
   for (const int gear : {2, 4})
     sw.bare[gear] = run.sweep(with_absorber(base, Scheme::none, "", gear, order), gear,
@@ -392,7 +393,7 @@ Sweeps physical_sweeps(Runner& run, const dct::Parameters& base, double order) {
 }
 
 Settings settings_of(const Context& c) {
-  const dct::Parameters& base = c.params();
+  const dual_clutch::Parameters& base = c.params();
   Settings st;
   st.order = dominant_order(base);
   for (const auto& h : base.engine.harmonics) st.orders.push_back(h.order);
@@ -412,7 +413,8 @@ Settings settings_of(const Context& c) {
 // ---- Transient natural frequencies of every case and scheme (Fig. 18/19 and the
 // explanations) ----
 
-Transients transient_study(const dct::Parameters& base, const Settings& st, std::size_t n_freq) {
+Transients transient_study(const dual_clutch::Parameters& base, const Settings& st,
+                           std::size_t n_freq) {
   Transients tr;
   tr.time.resize(n_freq);
   tr.rpm.resize(n_freq);
@@ -426,7 +428,7 @@ Transients transient_study(const dct::Parameters& base, const Settings& st, std:
                                        tr.time, tr.rpm, st.orders);
   for (const int gear : {2, 4}) {
     for (const auto& m : sim::modes(sim::assemble(
-             dct::gear_network(with_absorber(base, Scheme::none, "", gear, st.order), gear),
+             dual_clutch::gear_network(with_absorber(base, Scheme::none, "", gear, st.order), gear),
              {.variant = kVariant})))
       if (m.frequency > 0.0) tr.bare_modes[gear].push_back(m.frequency);
   }
@@ -474,7 +476,7 @@ WorstWindow worst_window(const Settings& st, const Transients& tr, const Case& k
   return w;
 }
 
-CaseResult analyse_case(const dct::Parameters& base, const Settings& st, const Sweeps& sw,
+CaseResult analyse_case(const dual_clutch::Parameters& base, const Settings& st, const Sweeps& sw,
                         const Transients& tr, const Case& k, std::size_t n_est) {
   CaseResult out;
   out.spec = k;
@@ -512,7 +514,7 @@ CaseResult analyse_case(const dct::Parameters& base, const Settings& st, const S
 
   // The band tunings sit above every engine-order line, where an absorber acts almost as
   // inertia added to its node: the quasi-static estimate with J_A fixed rigidly to it.
-  dct::Parameters rigid = with_absorber(base, Scheme::none, "", k.gear, st.order);
+  dual_clutch::Parameters rigid = with_absorber(base, Scheme::none, "", k.gear, st.order);
   (std::string(k.node) == "J1" ? rigid.J1 : rigid.J2) += base.absorber.inertia;
   out.rigid_estimate =
       quasi_static_rms(rigid, k.gear, k.shaft, measured_rpm.first, measured_rpm.second, n_est);
@@ -522,12 +524,12 @@ CaseResult analyse_case(const dct::Parameters& base, const Settings& st, const S
 
 // ---- The printed Eq. 13 (paper-literal phase) with the band tuning, case A ----
 
-LiteralResult paper_literal(Runner& run, const dct::Parameters& base, const Settings& st,
+LiteralResult paper_literal(Runner& run, const dual_clutch::Parameters& base, const Settings& st,
                             const Transients& tr) {
   const Case& k = kCases[0];
   constexpr std::array<Scheme, 3> kLiteralSchemes{Scheme::none, Scheme::band,
                                                   Scheme::band_modified};
-  dct::Parameters lit = base;
+  dual_clutch::Parameters lit = base;
   lit.engine.phase = sim::ExcitationPhase::paper_literal;
   LiteralResult out;
   for (const Scheme s : kLiteralSchemes) {
@@ -579,10 +581,10 @@ LiteralResult paper_literal(Runner& run, const dct::Parameters& base, const Sett
 
 /// The order amplitude of θ2 − θ1 in 2nd gear at kSteadyRpm, simulated (least squares over the
 /// last kSteadyFitSeconds) and from the linear model's frequency response.
-std::pair<double, double> steady_amplitudes(Runner& run, const dct::Parameters& p, double order,
-                                            double f0, const std::string& what) {
-  const sim::Network net = dct::gear_network(p, 2);
-  const sim::Drive d = dct::drive(p, kSteadyRpm);
+std::pair<double, double> steady_amplitudes(Runner& run, const dual_clutch::Parameters& p,
+                                            double order, double f0, const std::string& what) {
+  const sim::Network net = dual_clutch::gear_network(p, 2);
+  const sim::Drive d = dual_clutch::drive(p, kSteadyRpm);
   sim::SolverOptions o;
   o.t_end = kSteadySeconds;
   o.output_rate = kOutputRate;
@@ -606,7 +608,7 @@ std::pair<double, double> steady_amplitudes(Runner& run, const dct::Parameters& 
   return std::pair{sim_amp, std::abs(h[0]) * amp_torque};
 }
 
-Antiresonance antiresonance(Runner& run, const dct::Parameters& base, double order) {
+Antiresonance antiresonance(Runner& run, const dual_clutch::Parameters& base, double order) {
   Antiresonance a;
   a.frequency_hz = order * kSteadyRpm / 60.0;
   for (const auto& h : base.engine.harmonics) {
@@ -615,8 +617,8 @@ Antiresonance antiresonance(Runner& run, const dct::Parameters& base, double ord
       break;
     }
   }
-  dct::Parameters pn = with_absorber(base, Scheme::none, "", 2, order);
-  dct::Parameters pa = pn;
+  dual_clutch::Parameters pn = with_absorber(base, Scheme::none, "", 2, order);
+  dual_clutch::Parameters pa = pn;
   pa.absorber.node = "J1";
   pa.absorber.tuning = {};
   pa.absorber.tuning.scheme = sim::TuningScheme::fixed;
@@ -635,7 +637,7 @@ double change(double before, double after) {
 }
 
 AbsorberStudy compute(Context& c) {
-  const dct::Parameters& base = c.params();
+  const dual_clutch::Parameters& base = c.params();
   AbsorberStudy s;
   s.settings = settings_of(c);
   const Settings& st = s.settings;

@@ -14,7 +14,7 @@
 
 #include "pipeline/errors.hpp"
 #include "sift/io/table.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "study/absorber_study.hpp"
 #include "study/analysis.hpp"
 #include "study/study.hpp"
@@ -57,7 +57,7 @@ std::string worse_column(const AbsorberStudy& st) {
 
 // ---- Results (summary.json) ----
 
-json settings_json(const AbsorberStudy& st, const sim::dct::Parameters& base) {
+json settings_json(const AbsorberStudy& st, const sim::dual_clutch::Parameters& base) {
   const Settings& s = st.settings;
   return {{"duration_s", s.duration},
           {"rpm_from", kRpmFrom},
@@ -156,7 +156,7 @@ json antiresonance_json(const AbsorberStudy& st) {
 
 // ---- Report: how the study is done ----
 
-void report_method(Report& rep, const AbsorberStudy& st, const sim::dct::Parameters& base) {
+void report_method(Report& rep, const AbsorberStudy& st, const sim::dual_clutch::Parameters& base) {
   const Settings& s = st.settings;
   const double box_s = static_cast<double>(s.box) / kOutputRate;
   rep.paragraph(fmt::format(
@@ -438,7 +438,8 @@ void report_transients(Report& rep, const AbsorberStudy& st) {
 
 // ---- Report: the antiresonance check and the summary ----
 
-void report_antiresonance(Report& rep, const AbsorberStudy& st, const sim::dct::Parameters& base) {
+void report_antiresonance(Report& rep, const AbsorberStudy& st,
+                          const sim::dual_clutch::Parameters& base) {
   const Antiresonance& a = st.antiresonance;
   const double order = st.settings.order;
   rep.heading("Check: a fixed-tuned absorber at its own frequency (antiresonance)", 3);

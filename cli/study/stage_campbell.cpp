@@ -26,12 +26,12 @@ constexpr PaperPoint kPaperPoints[] = {
 }  // namespace
 
 void campbell_stage(Context& c) {
-  const sim::dct::Parameters& p = c.params();
+  const sim::dual_clutch::Parameters& p = c.params();
   std::vector<int> gears;
   for (int g = 1; g <= static_cast<int>(p.gears.size()); ++g) gears.push_back(g);
   std::vector<double> orders;
   for (const auto& h : p.engine.harmonics) orders.push_back(h.order);
-  sim::dct::Parameters bare = p;
+  sim::dual_clutch::Parameters bare = p;
   bare.absorber.node.clear();
   const Campbell cb =
       campbell(bare, gears, orders, 1500.0, 4500.0, 301, sim::InertiaVariant::paper);

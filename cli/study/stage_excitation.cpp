@@ -8,14 +8,14 @@
 #include <cmath>
 #include <numbers>
 
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "study/analysis.hpp"
 #include "study/study.hpp"
 
 namespace sift::cli::study {
 
 void excitation_stage(Context& c) {
-  const sim::dct::Parameters& p = c.params();
+  const sim::dual_clutch::Parameters& p = c.params();
   const ShiftPlan plan = paper_sequence(c);
   const double omega = plan.rpm * std::numbers::pi / 30.0;
 
@@ -61,7 +61,8 @@ void excitation_stage(Context& c) {
   // Fig. 10: the pressures of the shift networks, each over its own part of the sequence.
   std::vector<sim::Network> nets;
   for (std::size_t k = 0; k + 1 < plan.gears.size(); ++k)
-    nets.push_back(sim::dct::shift_network(p, plan.gears[k], plan.gears[k + 1], plan.times[k]));
+    nets.push_back(
+        sim::dual_clutch::shift_network(p, plan.gears[k], plan.gears[k + 1], plan.times[k]));
   io::Table pr{.names = {"time_s", "clutch1_odd_bar", "clutch2_even_bar", "gear"},
                .columns = {{}, {}, {}, {}}};
   const std::size_t n = 4000;

@@ -16,7 +16,7 @@ namespace sift::cli::study {
 
 namespace {
 
-namespace dct = sim::dct;
+namespace dual_clutch = sim::dual_clutch;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Table 2 as printed (3rd gear): frequency (Hz) and damping ratio (%) per mode; the damping
@@ -39,9 +39,12 @@ struct GearModes {
   std::vector<sim::Mode> modes;
 };
 
-GearModes gear_modes(const dct::Parameters& p, int gear, sim::InertiaVariant v) {
-  GearModes g{
-      .gear = gear, .variant = v, .net = dct::gear_network(p, gear), .lin = {}, .modes = {}};
+GearModes gear_modes(const dual_clutch::Parameters& p, int gear, sim::InertiaVariant v) {
+  GearModes g{.gear = gear,
+              .variant = v,
+              .net = dual_clutch::gear_network(p, gear),
+              .lin = {},
+              .modes = {}};
   g.lin = sim::assemble(g.net, {.variant = v});
   g.modes = sim::modes(g.lin);
   return g;
@@ -151,7 +154,7 @@ std::string dominant_inertias(const GearModes& g, const Eigen::MatrixXcd& d,
 }  // namespace
 
 void modes_stage(Context& c) {
-  const dct::Parameters& p = c.params();
+  const dual_clutch::Parameters& p = c.params();
   const int gears = static_cast<int>(p.gears.size());
 
   // Table 2 for both variants and all gears.

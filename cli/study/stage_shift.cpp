@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "pipeline/errors.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "study/analysis.hpp"
 #include "study/study.hpp"
 
@@ -26,14 +26,15 @@ std::string freqs_text(const std::vector<double>& f) {
 }  // namespace
 
 void shift_stage(Context& c) {
-  const sim::dct::Parameters& p = c.params();
+  const sim::dual_clutch::Parameters& p = c.params();
   const ShiftPlan plan = paper_sequence(c);
-  sim::Drive drive = sim::dct::drive(p, plan.rpm);
+  sim::Drive drive = sim::dual_clutch::drive(p, plan.rpm);
   sim::SolverOptions so;
   so.t_end = plan.duration;
   so.output_rate = plan.fs;
   so.progress = [&c](double f) { c.progress(0.4 * f); };
-  const sim::SimResult r = sim::dct::simulate_sequence(p, plan.gears, plan.times, drive, so);
+  const sim::SimResult r =
+      sim::dual_clutch::simulate_sequence(p, plan.gears, plan.times, drive, so);
   if (!r.ok())
     throw ComputeError(fmt::format("study shift: the 1 -> 6 sequence failed at {:.4g} s: {}",
                                    r.t.empty() ? 0.0 : r.t.back(), r.message));
@@ -160,7 +161,7 @@ void shift_stage(Context& c) {
       "reports 32 Hz and 64 Hz. Every map has bins of {:.2f} Hz and steps of {:g} ms; the "
       "dominant track is the strongest bin in {:g}-{:g} Hz per step (no continuity penalty). "
       "Noise-assisted methods: {} members, noise 0.2·std, seed {}.",
-      t[i0], t[i1 - 1], ts, sim::dct::shift_duration(p), plan.rpm, f2, f4,
+      t[i0], t[i1 - 1], ts, sim::dual_clutch::shift_duration(p), plan.rpm, f2, f4,
       plan.fs / static_cast<double>(g.frame), 1000.0 * static_cast<double>(g.hop) / plan.fs,
       g.band_lo, g.band_hi, members, c.options().seed));
   rep.table({"method", "track's most frequent value (Hz)", "two strongest marginal peaks (Hz)",

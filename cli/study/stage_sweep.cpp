@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "pipeline/errors.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "study/analysis.hpp"
 #include "study/study.hpp"
 
@@ -62,7 +62,7 @@ struct Sweeps {
 };
 
 Sweeps run_sweeps(Context& c) {
-  const sim::dct::Parameters& p = c.params();
+  const sim::dual_clutch::Parameters& p = c.params();
   Sweeps w;
   w.gears = static_cast<int>(p.gears.size());
   w.T = c.duration(30.0, 2.0);
@@ -82,13 +82,13 @@ Sweeps run_sweeps(Context& c) {
   int done = 0;
   for (const bool literal : {false, true}) {
     for (int gear = 1; gear <= gears; ++gear) {
-      sim::dct::Parameters pg = p;
+      sim::dual_clutch::Parameters pg = p;
       pg.absorber.node.clear();
       pg.engine.phase =
           literal ? sim::ExcitationPhase::paper_literal : sim::ExcitationPhase::physical;
       // Gear g sweeps during [(g-1) T, g T] of one timeline (Fig. 13).
       const double t0 = (gear - 1) * T;
-      sim::dct::Scenario sc = sim::dct::sweep(pg, gear, kRpmFrom, kRpmTo, T, fs);
+      sim::dual_clutch::Scenario sc = sim::dual_clutch::sweep(pg, gear, kRpmFrom, kRpmTo, T, fs);
       sc.drive.speed.ramp_start = t0;
       sc.drive.speed.ramp_end = t0 + T;
       sc.options.t_start = t0;

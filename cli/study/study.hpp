@@ -20,7 +20,7 @@
 
 #include "sift/io/table.hpp"
 #include "sift/plot/figure.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 
 namespace sift::cli::study {
 
@@ -28,11 +28,12 @@ struct Options {
   /// Full study (minutes) or quick (seconds: shorter sweeps, coarser output rates, smaller
   /// ensembles) for tests and smoke runs. Stages read their durations from duration().
   bool quick = false;
-  unsigned threads = 0;           ///< ensemble threads, 0 = all cores
-  std::uint64_t seed = 1;         ///< noise-assisted EMD
-  sim::dct::Parameters params{};  ///< the powertrain (samples/dct_powertrain.json or built in)
-  std::string config_path;        ///< where params came from ("" = built-in Table 1-3)
-  std::string command_line;       ///< recorded in every CSV header and in summary.json
+  unsigned threads = 0;    ///< ensemble threads, 0 = all cores
+  std::uint64_t seed = 1;  ///< noise-assisted EMD
+  sim::dual_clutch::Parameters
+      params{};              ///< the powertrain (samples/dct_powertrain.json or built in)
+  std::string config_path;   ///< where params came from ("" = built-in Table 1-3)
+  std::string command_line;  ///< recorded in every CSV header and in summary.json
 };
 
 /// The report, in Markdown: one section per stage with tables of the paper's numbers beside
@@ -59,7 +60,7 @@ class Context {
   Context(std::filesystem::path dir, Options opts);
 
   [[nodiscard]] const Options& options() const noexcept { return opts_; }
-  [[nodiscard]] const sim::dct::Parameters& params() const noexcept { return opts_.params; }
+  [[nodiscard]] const sim::dual_clutch::Parameters& params() const noexcept { return opts_.params; }
   /// `full` seconds in a full study, `quick` in a quick one.
   [[nodiscard]] double duration(double full, double quick) const noexcept {
     return opts_.quick ? quick : full;

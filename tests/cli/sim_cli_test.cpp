@@ -15,7 +15,7 @@
 #include "pipeline/powertrain_config.hpp"
 #include "run_sift.hpp"
 #include "sift/io/signal.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/modes.hpp"
 
 namespace {
@@ -222,7 +222,7 @@ TEST(SiftFrf, EqualsTheLibrarysFrf) {
             (std::vector<std::string>{"freq_hz", "magnitude", "phase_deg", "real", "imag"}));
   ASSERT_EQ(c.rows.size(), 10U);
   const auto p = sift::cli::read_powertrain_config(source_path("samples/dct_powertrain.json"));
-  const auto lin = sift::sim::assemble(sift::sim::dct::gear_network(p, 3));
+  const auto lin = sift::sim::assemble(sift::sim::dual_clutch::gear_network(p, 3));
   const double f60[] = {60.0};
   const auto h = sift::sim::frf(lin, "J1", {"J2", "J1"}, f60);
   const auto& row = c.rows[5];
@@ -237,7 +237,7 @@ TEST(SiftCampbell, CrossingsAreWhereTheOrderLineMeetsEachMode) {
   const auto r = run_sift({"campbell", "--gear", "3", "--orders", "2", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
-  const auto lin = sift::sim::assemble(sift::sim::dct::gear_network({}, 3));
+  const auto lin = sift::sim::assemble(sift::sim::dual_clutch::gear_network({}, 3));
   const auto modes = sift::sim::modes(lin);
   // Order 2 over 1500-4500 rpm spans 50-150 Hz: only mode 4 (77.85 Hz) is crossed.
   ASSERT_EQ(j["crossings"].size(), 1U) << j.dump();
@@ -268,8 +268,8 @@ TEST(SiftSensitivity, MatchesTheLibrary) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Csv c = read_csv(d / "s.csv");
   ASSERT_EQ(c.rows.size(), 6U);
-  const sift::sim::dct::Parameters p;
-  const auto net = sift::sim::dct::gear_network(p, 3);
+  const sift::sim::dual_clutch::Parameters p;
+  const auto net = sift::sim::dual_clutch::gear_network(p, 3);
   const auto lin = sift::sim::assemble(net);
   const auto modes = sift::sim::modes(lin);
   const auto s =
@@ -290,7 +290,7 @@ TEST(SiftBenchSim, ReportsTheRealTimeFactor) {
 TEST(PowertrainConfig, SampleEqualsTheBuiltInDefaultsAndRoundTrips) {
   const auto p = sift::cli::read_powertrain_config(source_path("samples/dct_powertrain.json"));
   const json j = sift::cli::powertrain_to_json(p);
-  EXPECT_EQ(j, sift::cli::powertrain_to_json(sift::sim::dct::Parameters{}));
+  EXPECT_EQ(j, sift::cli::powertrain_to_json(sift::sim::dual_clutch::Parameters{}));
   const auto q = sift::cli::parse_powertrain_config(j.dump(), "round-trip");
   EXPECT_EQ(sift::cli::powertrain_to_json(q), j);
   EXPECT_EQ(q.gears.size(), 6U);

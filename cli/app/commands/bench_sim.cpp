@@ -12,7 +12,7 @@
 #include "app/command.hpp"
 #include "pipeline/errors.hpp"
 #include "sift/io/writers.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/simulate.hpp"
 
 namespace {
@@ -28,7 +28,11 @@ struct Args {
 };
 
 void run(const Args& a, const sift::cli::Globals& g) {
-  sim::dct::Scenario s = sim::dct::benchmark_sweep(a.duration, a.fs);
+  sim::dual_clutch::Parameters p;
+  p.absorber.node = "J2";
+  p.absorber.tuning = {
+      .scheme = sim::TuningScheme::modified, .rpm_low = 1500.0, .rpm_high = 4500.0};
+  sim::dual_clutch::Scenario s = sim::dual_clutch::sweep(p, 2, 1500.0, 4500.0, a.duration, a.fs);
   if (a.rtol) s.options.rtol = *a.rtol;
   if (a.atol) s.options.atol = *a.atol;
   try {
@@ -64,7 +68,6 @@ void run(const Args& a, const sift::cli::Globals& g) {
                                  {"rhs_per_sim_s", static_cast<double>(r.stats.rhs_evals) * per_s},
                                  {"jac_per_sim_s", static_cast<double>(r.stats.jac_evals) * per_s},
                                  {"error_test_fails", r.stats.error_test_fails},
-                                 {"dense_fallbacks", r.stats.dense_fallbacks},
                                  {"repeat", a.repeat}};
   if (!g.quiet || a.json.empty()) {
     fmt::print(
@@ -75,13 +78,6 @@ void run(const Args& a, const sift::cli::Globals& g) {
         a.duration / best_cpu, static_cast<double>(r.stats.steps) * per_s,
         static_cast<double>(r.stats.rhs_evals) * per_s,
         static_cast<double>(r.stats.jac_evals) * per_s);
-    if (r.stats.dense_fallbacks > 0) {
-      fmt::print(
-          "  note: the dense output from CVODE's Nordsieck vectors disagreed with CVodeGetDky "
-          "and was switched off ({} times): this SUNDIALS differs from the one Sift was written "
-          "against; the figures above are slower than they need be\n",
-          r.stats.dense_fallbacks);
-    }
   }
   if (a.json == "-") {
     fmt::print("{}\n", record.dump(2));

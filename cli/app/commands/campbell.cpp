@@ -17,13 +17,13 @@
 #include "pipeline/inputs.hpp"
 #include "pipeline/powertrain_config.hpp"
 #include "sift/io/writers.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/modes.hpp"
 
 namespace {
 
 namespace sim = sift::sim;
-namespace dct = sift::sim::dct;
+namespace dual_clutch = sift::sim::dual_clutch;
 using nlohmann::json;
 using sift::cli::InputError;
 
@@ -48,7 +48,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
     throw InputError(fmt::format("--rpm '{}': give LO:HI with LO < HI, e.g. 1500:4500", a.rpm));
   }
   if (a.points < 2) throw InputError("--points must be at least 2");
-  dct::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
+  dual_clutch::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
   sift::cli::apply_absorber(a.absorber, p, lo, hi);
   std::vector<double> orders = a.orders;
   if (orders.empty()) {

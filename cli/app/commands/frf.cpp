@@ -16,7 +16,7 @@
 #include "pipeline/inputs.hpp"
 #include "pipeline/powertrain_config.hpp"
 #include "sift/io/writers.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/modes.hpp"
 
 namespace {
@@ -46,13 +46,13 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
   if (a.points < 1 || (a.points == 1 && a.fmax != a.fmin)) {
     throw sift::cli::InputError("--points must be at least 2");
   }
-  sim::dct::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
+  sim::dual_clutch::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
   sift::cli::apply_absorber(a.absorber, p);
   const auto gears = sift::cli::parse_gears(a.gear, p, "--gear");
   if (gears.size() != 1) throw sift::cli::InputError("--gear: give one gear for frf");
   const sim::InertiaVariant variant = sift::cli::variant_of(a.powertrain.variant);
-  const sim::LinearModel lin =
-      sim::assemble(sim::dct::gear_network(p, gears.front()), {.variant = variant, .rpm = a.rpm});
+  const sim::LinearModel lin = sim::assemble(sim::dual_clutch::gear_network(p, gears.front()),
+                                             {.variant = variant, .rpm = a.rpm});
   const sim::Coordinate out = sift::cli::parse_coordinate(a.output_coordinate);
   for (const std::string* name : {&a.input, &out.a, &out.b}) {
     if (name->empty()) continue;

@@ -14,7 +14,7 @@
 #include "pipeline/inputs.hpp"
 #include "pipeline/powertrain_config.hpp"
 #include "sift/io/writers.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 
 namespace {
 
@@ -34,7 +34,7 @@ struct Args {
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals& g) {
-  sim::dct::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
+  sim::dual_clutch::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
   sift::cli::apply_absorber(a.absorber, p);
   const sim::InertiaVariant variant = sift::cli::variant_of(a.powertrain.variant);
   const auto gears = sift::cli::parse_gears(a.gear, p, "--gear");
@@ -42,7 +42,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
               {"config", sift::cli::powertrain_source(a.powertrain.config)},
               {"gears", json::array()}};
   for (const int gear : gears) {
-    const sim::Network net = sim::dct::gear_network(p, gear);
+    const sim::Network net = sim::dual_clutch::gear_network(p, gear);
     const sim::LinearModel lin = sim::assemble(net, {.variant = variant, .rpm = a.rpm});
     const auto modes = sim::modes(lin);
     json jg = {{"gear", gear}, {"dofs", lin.dofs}, {"modes", json::array()}};

@@ -15,7 +15,7 @@
 #include "pipeline/powertrain_config.hpp"
 #include "sift/io/paths.hpp"
 #include "sift/io/writers.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/modes.hpp"
 
 namespace {
@@ -33,7 +33,7 @@ struct Args {
 
 void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals& g) {
   if (!a.output.empty()) sift::io::check_writable(a.output);
-  const sim::dct::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
+  const sim::dual_clutch::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
   const sim::InertiaVariant variant = sift::cli::variant_of(a.powertrain.variant);
   const auto gears = sift::cli::parse_gears(a.gear, p, "--gear");
   const sift::io::Provenance prov = sift::cli::provenance(cmd, g);
@@ -42,7 +42,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
   json out = {{"variant", sift::cli::variant_name(variant)}, {"gears", json::array()}};
   bool first_gear = true;
   for (const int gear : gears) {
-    const sim::Network net = sim::dct::gear_network(p, gear);
+    const sim::Network net = sim::dual_clutch::gear_network(p, gear);
     const sim::LinearModel lin = sim::assemble(net, {.variant = variant});
     const auto modes = sim::modes(lin);
     const Eigen::MatrixXcd d = sim::inertia_sensitivities(net, lin, modes, variant);

@@ -22,12 +22,12 @@
 #include "sift/io/paths.hpp"
 #include "sift/io/progress.hpp"
 #include "sift/io/writers.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 
 namespace {
 
 namespace sim = sift::sim;
-namespace dct = sift::sim::dct;
+namespace dual_clutch = sift::sim::dual_clutch;
 using nlohmann::json;
 using sift::cli::InputError;
 
@@ -52,7 +52,7 @@ struct Args {
   sift::cli::PlotArgs plot;
 };
 
-std::vector<int> parse_gear_list(const std::string& text, const dct::Parameters& p) {
+std::vector<int> parse_gear_list(const std::string& text, const dual_clutch::Parameters& p) {
   std::vector<int> out;
   std::size_t start = 0;
   while (start <= text.size()) {
@@ -121,7 +121,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
   const std::string manifest_path = a.path + ".manifest.json";
   sift::io::check_writable(manifest_path);
   sift::cli::check_plot_outputs(a.plot);
-  dct::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
+  dual_clutch::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
   if (a.excitation == "physical") p.engine.phase = sim::ExcitationPhase::physical;
   if (a.excitation == "paper-literal") p.engine.phase = sim::ExcitationPhase::paper_literal;
 
@@ -141,7 +141,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
   // The scenario: network, shift times, duration.
   std::vector<int> gears;
   std::vector<double> shift_times;
-  const double shift_len = dct::shift_duration(p);
+  const double shift_len = dual_clutch::shift_duration(p);
   double duration = 0.0;
   if (a.scenario == "steady" || sweep) {
     gears = sift::cli::parse_gears(std::to_string(a.gear), p, "--gear");
@@ -174,7 +174,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
                     shift_len, shift_times.back()));
   }
 
-  sim::Drive drive = dct::drive(p, rpm.from);
+  sim::Drive drive = dual_clutch::drive(p, rpm.from);
   if (rpm.ramp) {
     drive.speed = {.mode = sim::SpeedMode::ramp,
                    .rpm = rpm.from,
@@ -200,11 +200,12 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
   opts.progress = [&bar](double f) { bar.update(static_cast<std::size_t>(f * 1000.0)); };
   sim::SimResult r;
   if (gears.size() == 1) {
-    r = sim::simulate(dct::gear_network(p, gears.front()), drive, opts);
+    r = sim::simulate(dual_clutch::gear_network(p, gears.front()), drive, opts);
   } else if (gears.size() == 2) {
-    r = sim::simulate(dct::shift_network(p, gears[0], gears[1], shift_times.front()), drive, opts);
+    r = sim::simulate(dual_clutch::shift_network(p, gears[0], gears[1], shift_times.front()), drive,
+                      opts);
   } else {
-    r = dct::simulate_sequence(p, gears, shift_times, drive, opts);
+    r = dual_clutch::simulate_sequence(p, gears, shift_times, drive, opts);
   }
   if (!r.ok()) {
     throw sift::cli::ComputeError(
