@@ -17,7 +17,7 @@ io::Channel load_input(const InputArgs& args) {
   return io::select_channel(io::read_signal(args.path, ro), args.channel);
 }
 
-Band parse_band(const std::string& text, const std::string& option) {
+fft::Band parse_band(const std::string& text, const std::string& option) {
   const auto colon = text.find(':');
   auto bad = [&](const std::string& why) {
     return InputError(
@@ -36,10 +36,11 @@ Band parse_band(const std::string& text, const std::string& option) {
     return v;
   };
   const std::string_view sv(text);
-  Band b;
-  b.lo = parse_side(sv.substr(0, colon), 0.0);
-  b.hi = parse_side(sv.substr(colon + 1), 0.0);
-  if (b.hi != 0.0 && b.hi <= b.lo) throw bad("LO must be below HI");
+  fft::Band b;
+  b.fmin = parse_side(sv.substr(0, colon), 0.0);
+  const double hi = parse_side(sv.substr(colon + 1), 0.0);
+  if (hi != 0.0 && hi <= b.fmin) throw bad("LO must be below HI");
+  if (hi != 0.0) b.fmax = hi;
   return b;
 }
 

@@ -11,6 +11,7 @@
 
 #include "pipeline/errors.hpp"
 #include "pipeline/globals.hpp"
+#include "sift/fft/types.hpp"
 #include "sift/io/signal.hpp"
 #include "sift/io/writers.hpp"
 
@@ -27,13 +28,10 @@ struct InputArgs {
 /// Reads and selects the channel; throws InputError with a clear message.
 [[nodiscard]] io::Channel load_input(const InputArgs& args);
 
-/// Parses "LO:HI" (either side may be empty: ":500", "20:") into a band in Hz; throws
-/// InputError naming the option when malformed or LO >= HI.
-struct Band {
-  double lo = 0.0;
-  double hi = 0.0;  ///< 0 = no upper limit
-};
-[[nodiscard]] Band parse_band(const std::string& text, const std::string& option);
+/// Parses "LO:HI" (either side may be empty: ":500", "20:") into a band in Hz: an empty LO is
+/// 0, an empty HI (or 0) no upper limit (fmax = inf). Throws InputError naming the option when
+/// malformed or LO >= HI.
+[[nodiscard]] fft::Band parse_band(const std::string& text, const std::string& option);
 
 /// One item of a comma-separated list of numbers: its text and value.
 struct ListedNumber {

@@ -277,8 +277,8 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   double lo = 0.0, hi = std::numeric_limits<double>::infinity();
   if (!a.band.empty()) {
     const auto b = sift::cli::parse_band(a.band, "--band");
-    lo = b.lo;
-    if (b.hi > 0.0) hi = b.hi;
+    lo = b.fmin;
+    if (std::isfinite(b.fmax)) hi = b.fmax;
   }
   const auto [ch, rpm] = load(a);
   std::optional<plot::Heatmap> map;

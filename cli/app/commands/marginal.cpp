@@ -60,7 +60,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   if (!a.energy.empty() && a.spectrum.value != "energy") {
     throw sift::cli::InputError("--energy needs --value energy");
   }
-  std::optional<sift::cli::Band> band;
+  std::optional<sift::fft::Band> band;
   if (!a.band.empty()) band = sift::cli::parse_band(a.band, "--band");
   const auto [ch, rpm] = sift::cli::load_decomposition_input(a.in, a.emd);
   const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm);
@@ -92,9 +92,8 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
                       {r.spectrum.times, hht::instantaneous_energy(r.spectrum)}};
     for (double& v : t.columns[0]) v += ch.start_time.value_or(0.0);
     if (band) {
-      const double hi = band->hi > 0.0 ? band->hi : std::numeric_limits<double>::infinity();
       t.names.push_back("band_energy");
-      t.columns.push_back(hht::band_energy(r.spectrum, {band->lo, hi}));
+      t.columns.push_back(hht::band_energy(r.spectrum, *band));
     }
     sift::io::write_table(a.energy, t, prov);
   }

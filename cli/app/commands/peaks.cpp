@@ -59,9 +59,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   if (s.frames() == 0)
     throw InputError(fmt::format("{}: {} samples give no frame of {} (--frame)", ch.path,
                                  ch.samples.size(), a.frame));
-  const sift::cli::Band b = sift::cli::parse_band(a.band, "--band");
-  const fft::Band band{.fmin = b.lo,
-                       .fmax = b.hi > 0.0 ? b.hi : std::numeric_limits<double>::infinity()};
+  const fft::Band band = sift::cli::parse_band(a.band, "--band");
   const fft::PeakInterpolation interp = parse_interpolation(a.interpolation);
   const fft::RidgeTrack track =
       a.method == "ridge" ? fft::track_ridge(s, {.band = band,

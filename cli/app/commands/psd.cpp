@@ -53,15 +53,15 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
                                  ch.path, ch.samples.size(), a.segment));
   const fft::SpectrumScaling scaling = fft::parse_spectrum_scaling(a.scaling);
   const fft::AveragedSpectrum p = fft::welch(ch.samples, o, scaling);
-  const sift::cli::Band band = sift::cli::parse_band(a.band, "--band");
-  const double hi = band.hi > 0.0 ? band.hi : p.freqs.back();
+  const fft::Band band = sift::cli::parse_band(a.band, "--band");
+  const double hi = std::isfinite(band.fmax) ? band.fmax : p.freqs.back();
 
   const bool amplitude = fft::is_amplitude(scaling);
   sift::io::Table t;
   t.names = {"freq_hz", fft::to_string(scaling) + (a.db ? "_db" : "")};
   t.columns.resize(2);
   for (std::size_t b = 0; b < p.freqs.size(); ++b) {
-    if (p.freqs[b] < band.lo || p.freqs[b] > hi) continue;
+    if (p.freqs[b] < band.fmin || p.freqs[b] > hi) continue;
     t.columns[0].push_back(p.freqs[b]);
     const double v = p.values[b];
     t.columns[1].push_back(a.db ? (amplitude ? 20.0 : 10.0) * std::log10(std::max(v, 1e-30)) : v);
