@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "pipeline/errors.hpp"
 #include "sift/sim/dual_clutch.hpp"
@@ -23,34 +26,50 @@ std::string freqs_text(const std::vector<double>& f) {
   return s.empty() ? "—" : fmt::format("{}", fmt::join(s, ", "));
 }
 
-}  // namespace
+/// The 1 -> 6 sequence, simulated (Fig. 11).
+struct Sequence {
+  ShiftPlan plan;
+  sim::SimResult result;
+  std::vector<double> t, a, rpm;  ///< time, θ̈2 − θ̈1, engine speed
+};
 
-void shift_stage(Context& c) {
+Sequence run_sequence(Context& c) {
   const sim::dual_clutch::Parameters& p = c.params();
-  const ShiftPlan plan = paper_sequence(c);
+  Sequence q{.plan = paper_sequence(c), .result = {}, .t = {}, .a = {}, .rpm = {}};
+  const ShiftPlan& plan = q.plan;
   sim::Drive drive = sim::dual_clutch::drive(p, plan.rpm);
   sim::SolverOptions so;
   so.t_end = plan.duration;
   so.output_rate = plan.fs;
   so.progress = [&c](double f) { c.progress(0.4 * f); };
-  const sim::SimResult r =
-      sim::dual_clutch::simulate_sequence(p, plan.gears, plan.times, drive, so);
+  q.result = sim::dual_clutch::simulate_sequence(p, plan.gears, plan.times, drive, so);
+  const sim::SimResult& r = q.result;
   if (!r.ok())
     throw ComputeError(fmt::format("study shift: the 1 -> 6 sequence failed at {:.4g} s: {}",
                                    r.t.empty() ? 0.0 : r.t.back(), r.message));
   const sim::Channels ch = sim::channels(r);
-  const std::vector<double> t = channel(ch, "time_s");
-  const std::vector<double> a = channel(ch, "accel_J2-accel_J1");
+  q.t = channel(ch, "time_s");
+  q.a = channel(ch, "accel_J2-accel_J1");
+  q.rpm = channel(ch, "rpm");
+  return q;
+}
+
+void write_sequence(Context& c, const Sequence& q) {
   c.csv("fig11_sequence.csv",
-        {.names = {"time_s", "accel_J2-accel_J1", "rpm"}, .columns = {t, a, channel(ch, "rpm")}},
-        {{"fs_hz", fmt::format("{:g}", plan.fs)}, {"rpm", fmt::format("{:.2f}", plan.rpm)}});
+        {.names = {"time_s", "accel_J2-accel_J1", "rpm"}, .columns = {q.t, q.a, q.rpm}},
+        {{"fs_hz", fmt::format("{:g}", q.plan.fs)}, {"rpm", fmt::format("{:.2f}", q.plan.rpm)}});
   plot::Panel p11{.x = {.label = "time (s)"}, .y = {.label = "θ̈2 − θ̈1 (rad/s²)"}};
-  p11.lines.push_back(envelope_line(t, a));
+  p11.lines.push_back(envelope_line(q.t, q.a));
   p11.legend = false;
   c.png("fig11_sequence_accel.png",
         {.title = "Fig. 11: θ̈2 − θ̈1 through the 1 -> 6 shift sequence (100 rad/s)",
          .panels = {std::move(p11)}},
         1400, 500);
+}
+
+void report_sequence(Context& c, const Sequence& q) {
+  const ShiftPlan& plan = q.plan;
+  const sim::SimResult& r = q.result;
   std::size_t locks = 0;
   for (const auto& e : r.events) locks += e.locked ? 1 : 0;
   c.report().paragraph(fmt::format(
@@ -59,28 +78,46 @@ void shift_stage(Context& c) {
       "min/max envelope of θ̈2 − θ̈1 (fig11_sequence.csv holds every sample).",
       plan.rpm, fmt::join(plan.times, ", "), plan.fs, r.stats.steps, r.events.size(), locks));
   c.report().figure("fig11_sequence_accel.png", "Fig. 11: θ̈2 − θ̈1 through the sequence");
+}
 
-  // Fig. 12: the 2 -> 3 shift, from 3 s before its start to 4 s after (quick: 1 s / 1.4 s).
-  const double ts = plan.times[1];
-  const double w0 = ts - c.duration(3.0, 0.5), w1 = ts + c.duration(4.0, 1.0);
+/// Fig. 12: the 2 -> 3 shift's window, analysed by the STFT, plain and noise-assisted EMD and
+/// the order-masked EMD.
+struct ShiftMaps {
+  double ts = 0.0;             ///< the 2 -> 3 shift's start, s
+  std::size_t i0 = 0, i1 = 0;  ///< the window [i0, i1) of the sequence's samples
+  Grid g;
+  double f2 = 0.0, f4 = 0.0;  ///< engine orders 2 and 4, Hz
+  std::size_t members = 0;
+  std::vector<TimeFrequency> maps;  ///< STFT, EMD, EEMD, ICEEMDAN, order-masked EMD
+};
+
+ShiftMaps analyse_shift(Context& c, const Sequence& q) {
+  const ShiftPlan& plan = q.plan;
+  const std::vector<double>& t = q.t;
+  ShiftMaps s;
+  // From 3 s before the shift's start to 4 s after (quick: 1 s / 1.4 s).
+  s.ts = plan.times[1];
+  const double w0 = s.ts - c.duration(3.0, 0.5), w1 = s.ts + c.duration(4.0, 1.0);
   std::size_t i0 = 0, i1 = t.size();
   while (i0 < t.size() && t[i0] < w0) ++i0;
   while (i1 > i0 && t[i1 - 1] > w1) --i1;
-  const std::vector<double> x(a.begin() + static_cast<std::ptrdiff_t>(i0),
-                              a.begin() + static_cast<std::ptrdiff_t>(i1));
-  Grid g{.fs = plan.fs,
-         .t0 = t[i0],
-         .frame = 512,
-         .hop = 64,
-         .fmax = 200.0,
-         .band_lo = 10.0,
-         .band_hi = 200.0};
-  const double f2 = 2.0 * plan.rpm / 60.0, f4 = 4.0 * plan.rpm / 60.0;
+  s.i0 = i0;
+  s.i1 = i1;
+  const std::vector<double> x(q.a.begin() + static_cast<std::ptrdiff_t>(i0),
+                              q.a.begin() + static_cast<std::ptrdiff_t>(i1));
+  s.g = Grid{.fs = plan.fs,
+             .t0 = t[i0],
+             .frame = 512,
+             .hop = 64,
+             .fmax = 200.0,
+             .band_lo = 10.0,
+             .band_hi = 200.0};
+  s.f2 = 2.0 * plan.rpm / 60.0;
+  s.f4 = 4.0 * plan.rpm / 60.0;
 
-  std::vector<TimeFrequency> maps;
-  maps.push_back(stft_analysis(x, g));
+  s.maps.push_back(stft_analysis(x, s.g));
   c.progress(0.45);
-  const std::size_t members = c.options().quick ? 10 : 100;
+  s.members = c.options().quick ? 10 : 100;
   struct Method {
     const char* name;
     const char* label;
@@ -90,29 +127,89 @@ void shift_stage(Context& c) {
   for (std::size_t m = 0; m < std::size(methods); ++m) {
     EmdArgs e;
     e.method = methods[m].name;
-    e.ensemble = members;
+    e.ensemble = s.members;
     e.noise = 0.2;
     e.seed = c.options().seed;
     e.threads = c.options().threads;
-    maps.push_back(hht_analysis(x, g, e, methods[m].label));
+    s.maps.push_back(hht_analysis(x, s.g, e, methods[m].label));
     c.progress(0.45 + 0.5 * static_cast<double>(m + 1) / static_cast<double>(std::size(methods)));
   }
   // The order-masked HHT: masks that follow orders 4 and 2 along the simulated engine speed
   // (`sift emd --mask orders:4,2 --rpm-column rpm`).
-  const std::vector<double> rpm_all = channel(ch, "rpm");
-  const std::vector<double> rpm(rpm_all.begin() + static_cast<std::ptrdiff_t>(i0),
-                                rpm_all.begin() + static_cast<std::ptrdiff_t>(i1));
+  const std::vector<double> rpm(q.rpm.begin() + static_cast<std::ptrdiff_t>(i0),
+                                q.rpm.begin() + static_cast<std::ptrdiff_t>(i1));
   EmdArgs masked;
   masked.mask = "orders:4,2";
   // The instantaneous frequency needs no STFT-sized bins: 0.25 Hz.
-  Grid fine = g;
+  Grid fine = s.g;
   fine.hht_bin_hz = 0.25;
-  maps.push_back(hht_analysis(x, fine, masked, "HHT, order-masked EMD (orders 4, 2)", rpm));
-  const TimeFrequency& om = maps.back();
+  s.maps.push_back(hht_analysis(x, fine, masked, "HHT, order-masked EMD (orders 4, 2)", rpm));
+  return s;
+}
 
+void write_shift_tracks(Context& c, const ShiftMaps& s) {
+  for (const auto& m : s.maps) {
+    io::Table tr{.names = {"time_s", "freq_hz"}, .columns = {m.track_t, m.track_f}};
+    c.csv("fig12_track_" + slug(m.label) + ".csv", tr);
+  }
+}
+
+void draw_shift_maps(Context& c, const ShiftMaps& s) {
+  std::vector<plot::Panel> panels;
+  for (const auto& m : s.maps) {
+    plot::Panel pm =
+        map_panel(m, m.imfs > 0 ? fmt::format("{} ({} IMFs)", m.label, m.imfs) : m.label);
+    pm.x.label = "time (s)";
+    for (const double f : {s.f2, s.f4})
+      pm.lines.push_back({.x = {m.times.front(), m.times.back()},
+                          .y = {f, f},
+                          .color = plot::Color{1, 1, 1, 0.6},
+                          .width = 1.0,
+                          .dashed = true});
+    panels.push_back(std::move(pm));
+  }
+  c.png("fig12_shift23_hht_stft.png",
+        {.title = fmt::format("Fig. 12: the 2 -> 3 shift (starts {:g} s), θ̈2 − θ̈1; dashed: "
+                              "orders 2 and 4",
+                              s.ts),
+         .panels = std::move(panels),
+         .columns = 2,
+         .share_x = true,
+         .share_y = true},
+        1400, 1200);
+}
+
+/// The two-tone explanation, from the STFT's own spectrum: amplitude ratio r of order 4 to
+/// order 2 in the response, and the instantaneous frequency of one IMF holding both, which
+/// swings between f2 - (f4 - f2) r/(1 - r) and f2 + (f4 - f2) r/(1 + r), dwelling at the top.
+struct TwoTones {
+  double ratio = 0.0, top = 0.0, bottom = 0.0;
+};
+
+TwoTones two_tones(const ShiftMaps& s) {
+  const TimeFrequency& st = s.maps.front();
+  const auto power_at = [&](double f) {
+    std::size_t b = 0;
+    for (std::size_t i = 0; i < st.freqs.size(); ++i)
+      if (std::abs(st.freqs[i] - f) < std::abs(st.freqs[b] - f)) b = i;
+    double best = 0.0;
+    for (std::size_t i = b > 0 ? b - 1 : 0; i <= std::min(b + 1, st.freqs.size() - 1); ++i)
+      best = std::max(best, st.marginal[i]);
+    return best;
+  };
+  TwoTones w;
+  w.ratio = std::sqrt(power_at(s.f4) / power_at(s.f2));
+  w.top = s.f2 + (s.f4 - s.f2) * w.ratio / (1.0 + w.ratio);
+  w.bottom = w.ratio < 1.0 ? s.f2 - (s.f4 - s.f2) * w.ratio / (1.0 - w.ratio)
+                           : std::numeric_limits<double>::quiet_NaN();
+  return w;
+}
+
+void report_shift(Context& c, const Sequence& q, const ShiftMaps& s) {
+  const Grid& g = s.g;
   std::vector<std::vector<std::string>> rows;
   nlohmann::json jm = nlohmann::json::array();
-  for (const auto& m : maps) {
+  for (const auto& m : s.maps) {
     const double mode = track_mode(m.track_f, 0.5);
     const std::vector<double> peaks = strongest_peaks(m.freqs, m.marginal, g.band_lo, g.band_hi, 2);
     rows.push_back({m.label, num(mode, 1), freqs_text(peaks),
@@ -124,35 +221,10 @@ void shift_stage(Context& c) {
                   {"track_p90_hz", percentile(m.track_f, 90)}});
     if (!m.order_deviation.empty())
       jm.back()["imf_if_median_deviation_from_order"] = m.order_deviation;
-    io::Table tr{.names = {"time_s", "freq_hz"}, .columns = {m.track_t, m.track_f}};
-    c.csv("fig12_track_" + slug(m.label) + ".csv", tr);
   }
   c.results()["shift_2_3"] = jm;
-  c.results()["order2_hz"] = f2;
-  c.results()["order4_hz"] = f4;
-
-  std::vector<plot::Panel> panels;
-  for (const auto& m : maps) {
-    plot::Panel pm =
-        map_panel(m, m.imfs > 0 ? fmt::format("{} ({} IMFs)", m.label, m.imfs) : m.label);
-    pm.x.label = "time (s)";
-    for (const double f : {f2, f4})
-      pm.lines.push_back({.x = {m.times.front(), m.times.back()},
-                          .y = {f, f},
-                          .color = plot::Color{1, 1, 1, 0.6},
-                          .width = 1.0,
-                          .dashed = true});
-    panels.push_back(std::move(pm));
-  }
-  c.png("fig12_shift23_hht_stft.png",
-        {.title = fmt::format("Fig. 12: the 2 -> 3 shift (starts {:g} s), θ̈2 − θ̈1; dashed: "
-                              "orders 2 and 4",
-                              ts),
-         .panels = std::move(panels),
-         .columns = 2,
-         .share_x = true,
-         .share_y = true},
-        1400, 1200);
+  c.results()["order2_hz"] = s.f2;
+  c.results()["order4_hz"] = s.f4;
 
   auto& rep = c.report();
   rep.paragraph(fmt::format(
@@ -161,31 +233,16 @@ void shift_stage(Context& c) {
       "reports 32 Hz and 64 Hz. Every map has bins of {:.2f} Hz and steps of {:g} ms; the "
       "dominant track is the strongest bin in {:g}-{:g} Hz per step (no continuity penalty). "
       "Noise-assisted methods: {} members, noise 0.2·std, seed {}.",
-      t[i0], t[i1 - 1], ts, sim::dual_clutch::shift_duration(p), plan.rpm, f2, f4,
-      plan.fs / static_cast<double>(g.frame), 1000.0 * static_cast<double>(g.hop) / plan.fs,
-      g.band_lo, g.band_hi, members, c.options().seed));
+      q.t[s.i0], q.t[s.i1 - 1], s.ts, sim::dual_clutch::shift_duration(c.params()), q.plan.rpm,
+      s.f2, s.f4, q.plan.fs / static_cast<double>(g.frame),
+      1000.0 * static_cast<double>(g.hop) / q.plan.fs, g.band_lo, g.band_hi, s.members,
+      c.options().seed));
   rep.table({"method", "track's most frequent value (Hz)", "two strongest marginal peaks (Hz)",
              "track 10th–90th percentile (Hz)"},
             rows);
-  // The two-tone explanation, from the STFT's own spectrum: amplitude ratio r of order 4 to
-  // order 2 in the response, and the instantaneous frequency of one IMF holding both, which
-  // swings between f2 - (f4 - f2) r/(1 - r) and f2 + (f4 - f2) r/(1 + r), dwelling at the top.
-  const TimeFrequency& st = maps.front();
-  const auto power_at = [&](double f) {
-    std::size_t b = 0;
-    for (std::size_t i = 0; i < st.freqs.size(); ++i)
-      if (std::abs(st.freqs[i] - f) < std::abs(st.freqs[b] - f)) b = i;
-    double best = 0.0;
-    for (std::size_t i = b > 0 ? b - 1 : 0; i <= std::min(b + 1, st.freqs.size() - 1); ++i)
-      best = std::max(best, st.marginal[i]);
-    return best;
-  };
-  const double ratio = std::sqrt(power_at(f4) / power_at(f2));
-  const double top = f2 + (f4 - f2) * ratio / (1.0 + ratio);
-  const double bottom = ratio < 1.0 ? f2 - (f4 - f2) * ratio / (1.0 - ratio)
-                                    : std::numeric_limits<double>::quiet_NaN();
-  c.results()["response_amplitude_ratio_order4_to_order2"] = ratio;
-  c.results()["mixed_imf_if_top_hz"] = top;
+  const TwoTones w = two_tones(s);
+  c.results()["response_amplitude_ratio_order4_to_order2"] = w.ratio;
+  c.results()["mixed_imf_if_top_hz"] = w.top;
   rep.paragraph(fmt::format(
       "Read the table this way: the STFT resolves both orders; its track sits on order 2 and its "
       "spectrum peaks at both. In this response order 4 has {:.2f} times the amplitude of order "
@@ -196,7 +253,8 @@ void shift_stage(Context& c) {
       "that the two-tone formula predicts; adding noise (EEMD, ICEEMDAN) does not split the "
       "pair. So the paper's \"32 Hz and 64 Hz\" is what the STFT shows; the plain HHT shows a "
       "dominant frequency biased upwards from order 2 and order 4 only as a weak second peak.",
-      ratio, bottom, top, track_mode(maps[1].track_f, 0.5), top));
+      w.ratio, w.bottom, w.top, track_mode(s.maps[1].track_f, 0.5), w.top));
+  const TimeFrequency& om = s.maps.back();
   const std::vector<double> mp = strongest_peaks(om.freqs, om.marginal, g.band_lo, g.band_hi, 2);
   rep.paragraph(fmt::format(
       "The order-masked HHT (last row and panel: masks that follow orders 4 and 2 along the "
@@ -206,11 +264,23 @@ void shift_stage(Context& c) {
       "and 4, and the median distance of each IMF's instantaneous frequency from its order line "
       "is {} (order 4) and {} (order 2): the HHT now reads what the STFT reads, with the time "
       "resolution of the instantaneous frequency.",
-      freqs_text(mp), f2, f4,
+      freqs_text(mp), s.f2, s.f4,
       om.order_deviation.size() > 0 ? fmt::format("{:.2f} %", 100.0 * om.order_deviation[0]) : "—",
       om.order_deviation.size() > 1 ? fmt::format("{:.2f} %", 100.0 * om.order_deviation[1])
                                     : "—"));
   rep.figure("fig12_shift23_hht_stft.png", "Fig. 12: STFT and Hilbert spectra of the 2 -> 3 shift");
+}
+
+}  // namespace
+
+void shift_stage(Context& c) {
+  const Sequence q = run_sequence(c);
+  write_sequence(c, q);
+  const ShiftMaps s = analyse_shift(c, q);
+  write_shift_tracks(c, s);
+  draw_shift_maps(c, s);
+  report_sequence(c, q);
+  report_shift(c, q, s);
   c.progress(1.0);
 }
 
