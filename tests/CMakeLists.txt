@@ -47,11 +47,11 @@ add_test(NAME IncludeDirection
 # ... and the checker itself must catch a wrong-way include planted in a fixture tree.
 add_test(NAME IncludeDirectionCatchesViolation
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/include_check/bad_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/include_check/check_includes.cmake)
-# One contract-message helper: fft/src/check.hpp and hht/src/check.hpp are one file but for the
-# namespace (sim keeps its own copy of the same shape: it depends on neither); the checker must
-# also catch a drifted copy planted in the fixture tree.
+# One contract-message helper: fft/src/check.hpp, hht/src/check.hpp and sim/src/check.hpp are one
+# file but for the namespace (each module keeps its own copy: sim depends on neither); the checker
+# must also catch a drifted copy planted in the fixture tree.
 add_test(NAME ContractHelpersAgree
-         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DMODULES=fft,hht -P ${CMAKE_CURRENT_SOURCE_DIR}/include_check/check_helpers_agree.cmake)
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DMODULES=fft,hht,sim -P ${CMAKE_CURRENT_SOURCE_DIR}/include_check/check_helpers_agree.cmake)
 add_test(NAME ContractHelpersAgreeCatchesDrift
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/include_check/bad_tree -DMODULES=fft,hht -P ${CMAKE_CURRENT_SOURCE_DIR}/include_check/check_helpers_agree.cmake)
 set_tests_properties(ContractHelpersAgreeCatchesDrift PROPERTIES

@@ -6,10 +6,13 @@
 #include <string>
 
 #include "check.hpp"
+#include "check_text.hpp"
 
 namespace sift::sim {
 
+using detail::format_value;
 using detail::require;
+using detail::require_text;
 
 namespace {
 
@@ -18,21 +21,21 @@ constexpr double kRpmToRad = 2.0 * std::numbers::pi / 60.0;
 }  // namespace
 
 void EngineSpeed::validate() const {
-  require(std::isfinite(rpm), "sim::EngineSpeed: rpm is not finite");
+  constexpr const char* where = "sim::EngineSpeed";
+  require(std::isfinite(rpm), where, "rpm", rpm, "is not finite");
   if (mode == SpeedMode::ramp) {
-    require(std::isfinite(rpm_end), "sim::EngineSpeed: rpm_end is not finite");
-    require(ramp_end > ramp_start && std::isfinite(ramp_end) && std::isfinite(ramp_start),
-            "sim::EngineSpeed: ramp_end = " + std::to_string(ramp_end) +
-                " must exceed ramp_start = " + std::to_string(ramp_start));
+    require(std::isfinite(rpm_end), where, "rpm_end", rpm_end, "is not finite");
+    require(ramp_end > ramp_start && std::isfinite(ramp_end) && std::isfinite(ramp_start), where,
+            "ramp_end", ramp_end, "must exceed ramp_start = " + format_value(ramp_start));
   }
   if (mode == SpeedMode::table) {
-    require(!table.empty(), "sim::EngineSpeed: table is empty");
+    require_text(!table.empty(), "sim::EngineSpeed: table is empty");
     for (std::size_t i = 0; i < table.size(); ++i) {
-      require(std::isfinite(table[i].first) && std::isfinite(table[i].second),
-              "sim::EngineSpeed: table[" + std::to_string(i) + "] is not finite");
+      require_text(std::isfinite(table[i].first) && std::isfinite(table[i].second),
+                   "sim::EngineSpeed: table[" + format_value(i) + "] is not finite");
       if (i > 0) {
-        require(table[i].first > table[i - 1].first,
-                "sim::EngineSpeed: table[" + std::to_string(i) + "]: times must increase");
+        require(table[i].first > table[i - 1].first, where, "table[" + format_value(i) + "].time",
+                table[i].first, "must increase");
       }
     }
   }
@@ -118,20 +121,20 @@ double EngineSpeed::angle(double t) const noexcept {
 }
 
 void Drive::validate() const {
-  require(!engine_node.empty(), "sim::Drive: engine_node is empty");
+  constexpr const char* where = "sim::Drive";
+  require_text(!engine_node.empty(), "sim::Drive: engine_node is empty");
   speed.validate();
-  require(std::isfinite(torque.mean), "sim::Drive: torque.mean is not finite");
+  require(std::isfinite(torque.mean), where, "torque.mean", torque.mean, "is not finite");
   for (std::size_t i = 0; i < torque.harmonics.size(); ++i) {
     const auto& h = torque.harmonics[i];
-    require(h.order > 0.0 && std::isfinite(h.order),
-            "sim::Drive: torque.harmonics[" + std::to_string(i) +
-                "].order = " + std::to_string(h.order) + " not in (0, inf)");
-    require(h.amplitude >= 0.0 && std::isfinite(h.amplitude),
-            "sim::Drive: torque.harmonics[" + std::to_string(i) +
-                "].amplitude = " + std::to_string(h.amplitude) + " not in [0, inf)");
+    const std::string harmonic = "torque.harmonics[" + format_value(i) + "]";
+    require(h.order > 0.0 && std::isfinite(h.order), where, harmonic + ".order", h.order,
+            "not in (0, inf)");
+    require(h.amplitude >= 0.0 && std::isfinite(h.amplitude), where, harmonic + ".amplitude",
+            h.amplitude, "not in [0, inf)");
   }
   if (road_mode != RoadLoadMode::none) {
-    require(!wheel_node.empty(), "sim::Drive: wheel_node is empty");
+    require_text(!wheel_node.empty(), "sim::Drive: wheel_node is empty");
     road.validate();
   }
 }

@@ -5,19 +5,21 @@
 #include <string>
 
 #include "check.hpp"
+#include "check_text.hpp"
 
 namespace sift::sim::dual_clutch {
 
+using detail::format_value;
 using detail::require;
+using detail::require_text;
 
 void Parameters::validate() const {
-  const auto positive = [](double v, const char* name) {
-    require(v > 0.0 && std::isfinite(v), std::string("sim::dct::Parameters: ") + name + " = " +
-                                             std::to_string(v) + " not in (0, inf)");
+  constexpr const char* where = "sim::dual_clutch::Parameters";
+  const auto positive = [&](double v, const char* name) {
+    require(v > 0.0 && std::isfinite(v), where, name, v, "not in (0, inf)");
   };
-  const auto non_negative = [](double v, const char* name) {
-    require(v >= 0.0 && std::isfinite(v), std::string("sim::dct::Parameters: ") + name + " = " +
-                                              std::to_string(v) + " not in [0, inf)");
+  const auto non_negative = [&](double v, const char* name) {
+    require(v >= 0.0 && std::isfinite(v), where, name, v, "not in [0, inf)");
   };
   positive(J1, "J1");
   positive(J2, "J2");
@@ -35,17 +37,18 @@ void Parameters::validate() const {
   positive(K5, "K5");
   non_negative(C1, "C1");
   non_negative(C2, "C2");
-  require(!gears.empty(), "sim::dct::Parameters: gears is empty");
+  require_text(!gears.empty(), "sim::dual_clutch::Parameters: gears is empty");
   for (std::size_t g = 0; g < gears.size(); ++g) {
     const auto& r = gears[g];
-    const auto where = "gears[" + std::to_string(g) + "]";
-    require(r.i1 > 0.0 && r.i2 > 0.0 && r.i3 > 0.0 && std::isfinite(r.i1 * r.i2 * r.i3),
-            "sim::dct::Parameters: " + where + ": i1, i2, i3 must be finite and > 0");
+    require_text(r.i1 > 0.0 && r.i2 > 0.0 && r.i3 > 0.0 && std::isfinite(r.i1 * r.i2 * r.i3),
+                 "sim::dual_clutch::Parameters: gears[" + format_value(g) +
+                     "]: i1 = " + format_value(r.i1) + ", i2 = " + format_value(r.i2) +
+                     ", i3 = " + format_value(r.i3) + ": i1, i2, i3 must be finite and > 0");
   }
   positive(clutch.friction_coefficient, "clutch.friction_coefficient");
   positive(clutch.area, "clutch.area");
   positive(clutch.mean_radius, "clutch.mean_radius");
-  require(clutch.surfaces >= 1, "sim::dct::Parameters: clutch.surfaces must be >= 1");
+  require(clutch.surfaces >= 1, where, "clutch.surfaces", clutch.surfaces, "must be >= 1");
   positive(clutch.hub_inertia, "clutch.hub_inertia");
   positive(clutch.pressure_full, "clutch.pressure_full");
   non_negative(clutch.pressure_fill, "clutch.pressure_fill");
@@ -61,9 +64,8 @@ void Parameters::validate() const {
 }
 
 const GearRatios& Parameters::gear(int g) const {
-  require(g >= 1 && static_cast<std::size_t>(g) <= gears.size(),
-          "sim::dct: gear = " + std::to_string(g) + " not in [1, " + std::to_string(gears.size()) +
-              "]");
+  require(g >= 1 && static_cast<std::size_t>(g) <= gears.size(), "sim::dual_clutch", "gear", g,
+          "not in [1, " + format_value(gears.size()) + "]");
   return gears[static_cast<std::size_t>(g - 1)];
 }
 
@@ -124,8 +126,9 @@ double shift_duration(const Parameters& p) noexcept {
 
 Network shift_network(const Parameters& p, int from, int to, std::optional<double> shift_time) {
   p.validate();
-  require((from % 2) != (to % 2), "sim::dct::shift_network: gears " + std::to_string(from) +
-                                      " and " + std::to_string(to) + " are on the same clutch");
+  require_text((from % 2) != (to % 2), "sim::dual_clutch::shift_network: gears " +
+                                           format_value(from) + " and " + format_value(to) +
+                                           " are on the same clutch");
   const int odd = (from % 2 == 1) ? from : to;
   const int even = (from % 2 == 1) ? to : from;
   const GearRatios& base = p.gear(1);
@@ -183,19 +186,18 @@ Network shift_network(const Parameters& p, int from, int to, std::optional<doubl
 SimResult simulate_sequence(const Parameters& p, const std::vector<int>& gears,
                             const std::vector<double>& shift_times, const Drive& drive,
                             const SolverOptions& opts) {
-  require(gears.size() >= 2, "sim::dct::simulate_sequence: gears needs at least two entries");
-  require(shift_times.size() == gears.size() - 1,
-          "sim::dct::simulate_sequence: shift_times needs one entry per shift (" +
-              std::to_string(gears.size() - 1) + ")");
+  constexpr const char* where = "sim::dual_clutch::simulate_sequence";
+  require(gears.size() >= 2, where, "gears.size()", gears.size(), "needs at least two entries");
+  require(shift_times.size() == gears.size() - 1, where, "shift_times.size()", shift_times.size(),
+          "needs one entry per shift (" + format_value(gears.size() - 1) + ")");
   const double dur = shift_duration(p);
   for (std::size_t k = 0; k < shift_times.size(); ++k) {
     const double prev = k == 0 ? opts.t_start : shift_times[k - 1] + dur;
-    require(shift_times[k] > prev, "sim::dct::simulate_sequence: shift_times[" + std::to_string(k) +
-                                       "] = " + std::to_string(shift_times[k]) +
-                                       " must come after " + std::to_string(prev));
+    require(shift_times[k] > prev, where, "shift_times[" + format_value(k) + "]", shift_times[k],
+            "must come after " + format_value(prev));
   }
-  require(opts.t_end > shift_times.back() + dur,
-          "sim::dct::simulate_sequence: t_end must come after the last shift has ended");
+  require(opts.t_end > shift_times.back() + dur, where, "t_end", opts.t_end,
+          "must come after the last shift has ended at " + format_value(shift_times.back() + dur));
   SimResult all;
   State state;
   double t = opts.t_start;

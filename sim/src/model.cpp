@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "check.hpp"
+#include "check_text.hpp"
 
 namespace sift::sim::detail {
 
@@ -479,9 +480,9 @@ void Model::initial_state(double t, const State& initial, std::span<double> y) {
   Eigen::Map<Eigen::VectorXd> X(y.data(), n);
   Eigen::Map<Eigen::VectorXd> W(y.data() + n_, n);
   if (initial.theta.size() > 0 || initial.omega.size() > 0) {
-    require(
+    require_text(
         initial.theta.size() == n && initial.omega.size() == n,
-        "sim::simulate: initial state needs theta and omega of " + std::to_string(n_) + " DOFs");
+        "sim::simulate: initial state needs theta and omega of " + format_value(n_) + " DOFs");
     if (drive_.speed.mode == SpeedMode::state) {
       phi_base_ = fe_ * initial.theta(ne_);
       omega_base_ = fe_ * initial.omega(ne_);
@@ -507,14 +508,14 @@ void Model::initial_state(double t, const State& initial, std::span<double> y) {
     if (stuck_[c] != 0) L.noalias() += clutch_[c] * clutch_[c].transpose();
   }
   const Eigen::MatrixXd rigid = null_space(L);
-  require(rigid.cols() >= 1, "sim::simulate: the network has no rigid motion");
+  require_text(rigid.cols() >= 1, "sim::simulate: the network has no rigid motion");
   Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
   e(ne_) = fe_;
   const Eigen::MatrixXd MR = lin_.M * rigid;
   const Eigen::VectorXd coef = (rigid.transpose() * MR).ldlt().solve(rigid.transpose() * e);
   Eigen::VectorXd rho = rigid * coef;
   const double re = fe_ * rho(ne_);
-  require(re != 0.0, "sim::simulate: the engine node does not turn with the drivetrain");
+  require_text(re != 0.0, "sim::simulate: the engine node does not turn with the drivetrain");
   rho /= re;
   rho_ = rho;
   rho_mass_ = rho_.dot(lin_.M * rho_);

@@ -12,10 +12,12 @@
 #include <numbers>
 
 #include "check.hpp"
+#include "check_text.hpp"
 
 namespace sift::sim {
 
 using detail::require;
+using detail::require_text;
 
 namespace {
 
@@ -57,13 +59,13 @@ void refine(const LinearModel& m, std::complex<double>& lambda, Eigen::VectorXcd
 
 std::vector<Mode> modes(const LinearModel& model, const ModalOptions& opts) {
   const auto n = static_cast<Eigen::Index>(model.size());
-  require(n > 0, "sim::modes: empty model");
-  require(opts.zero_tolerance > 0.0 && opts.zero_tolerance < 1.0,
-          "sim::modes: zero_tolerance not in (0, 1)");
+  require_text(n > 0, "sim::modes: empty model");
+  require(opts.zero_tolerance > 0.0 && opts.zero_tolerance < 1.0, "sim::modes", "zero_tolerance",
+          opts.zero_tolerance, "not in (0, 1)");
   // Mass-normalised coordinates (M = L Lᵀ, θ = L⁻ᵀ z) balance the state matrix: the inertias
   // span four decades, and without this the eigenvalues lose several digits.
   const Eigen::LLT<Eigen::MatrixXd> chol(model.M);
-  require(chol.info() == Eigen::Success, "sim::modes: M is not positive definite");
+  require_text(chol.info() == Eigen::Success, "sim::modes: M is not positive definite");
   const auto L = chol.matrixL();
   const auto scaled = [&](const Eigen::MatrixXd& A) -> Eigen::MatrixXd {
     const Eigen::MatrixXd left = L.solve(A);
@@ -74,7 +76,7 @@ std::vector<Mode> modes(const LinearModel& model, const ModalOptions& opts) {
   S.bottomLeftCorner(n, n) = -scaled(model.K);
   S.bottomRightCorner(n, n) = -scaled(model.C);
   const Eigen::EigenSolver<Eigen::MatrixXd> es(S, true);
-  require(es.info() == Eigen::Success, "sim::modes: eigensolver did not converge");
+  require_text(es.info() == Eigen::Success, "sim::modes: eigensolver did not converge");
   const Eigen::VectorXcd lambda = es.eigenvalues();
   const Eigen::MatrixXcd z = es.eigenvectors().topRows(n);
   const Eigen::MatrixXd U = chol.matrixU();
@@ -130,8 +132,8 @@ Eigen::MatrixXcd inertia_sensitivities(const Network& net, const LinearModel& mo
                                        std::span<const Mode> m, InertiaVariant variant) {
   const auto rows = static_cast<Eigen::Index>(m.size());
   const auto cols = static_cast<Eigen::Index>(net.nodes.size());
-  require(model.nodes.size() == net.nodes.size(),
-          "sim::inertia_sensitivities: model was not assembled from this network");
+  require_text(model.nodes.size() == net.nodes.size(),
+               "sim::inertia_sensitivities: model was not assembled from this network");
   Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(rows, cols);
   for (Eigen::Index r = 0; r < rows; ++r) {
     const Mode& mode = m[static_cast<std::size_t>(r)];
@@ -170,8 +172,7 @@ std::vector<std::complex<double>> frf(const LinearModel& model, const std::strin
   h.reserve(frequencies.size());
   Eigen::PartialPivLU<Eigen::MatrixXcd> lu(n);
   for (const double f : frequencies) {
-    require(f > 0.0 && std::isfinite(f),
-            "sim::frf: frequency " + std::to_string(f) + " Hz not in (0, inf)");
+    require(f > 0.0 && std::isfinite(f), "sim::frf", "frequency", f, "Hz not in (0, inf)");
     const double w = 2.0 * std::numbers::pi * f;
     const std::complex<double> iw(0.0, w);
     const Eigen::MatrixXcd Z = model.K.cast<std::complex<double>>() -
@@ -188,7 +189,8 @@ std::vector<std::complex<double>> frf(const LinearModel& model, const std::strin
 
 TransientFrequencies transient_frequencies(const Network& net, std::span<const double> time,
                                            std::span<const double> rpm, InertiaVariant variant) {
-  require(time.size() == rpm.size(), "sim::transient_frequencies: time and rpm differ in length");
+  require(time.size() == rpm.size(), "sim::transient_frequencies", "rpm.size()", rpm.size(),
+          "must be time.size() = " + detail::format_value(time.size()));
   TransientFrequencies out;
   out.time.assign(time.begin(), time.end());
   out.rpm.assign(rpm.begin(), rpm.end());

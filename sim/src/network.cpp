@@ -9,11 +9,15 @@
 #include <string>
 
 #include "check.hpp"
+#include "check_text.hpp"
 
 namespace sift::sim {
 
 using detail::fail;
+using detail::fail_text;
+using detail::format_value;
 using detail::require;
+using detail::require_text;
 
 double Schedule::at(double t) const noexcept {
   if (points.empty()) return 0.0;
@@ -28,11 +32,11 @@ double Schedule::at(double t) const noexcept {
 
 void Schedule::validate(const char* what) const {
   for (std::size_t i = 0; i < points.size(); ++i) {
-    require(std::isfinite(points[i].first) && std::isfinite(points[i].second),
-            std::string(what) + "[" + std::to_string(i) + "] is not finite");
+    require_text(std::isfinite(points[i].first) && std::isfinite(points[i].second),
+                 std::string(what) + "[" + format_value(i) + "] is not finite");
     if (i > 0) {
-      require(points[i].first > points[i - 1].first,
-              std::string(what) + "[" + std::to_string(i) + "]: times must increase");
+      require_text(points[i].first > points[i - 1].first,
+                   std::string(what) + "[" + format_value(i) + "]: times must increase");
     }
   }
 }
@@ -70,29 +74,30 @@ std::pair<double, double> AbsorberTuning::frequency_at(double rpm) const noexcep
 }
 
 void AbsorberTuning::validate() const {
+  constexpr const char* where = "sim::AbsorberTuning";
   switch (scheme) {
     case TuningScheme::fixed:
-      require(frequency > 0.0 && std::isfinite(frequency),
-              "tuning.frequency = " + std::to_string(frequency) + " not in (0, inf)");
+      require(frequency > 0.0 && std::isfinite(frequency), where, "tuning.frequency", frequency,
+              "not in (0, inf)");
       break;
     case TuningScheme::follow:
-      require(order > 0.0 && std::isfinite(order),
-              "tuning.order = " + std::to_string(order) + " not in (0, inf)");
+      require(order > 0.0 && std::isfinite(order), where, "tuning.order", order, "not in (0, inf)");
       break;
     case TuningScheme::modified:
-      require(order > 0.0 && std::isfinite(order),
-              "tuning.order = " + std::to_string(order) + " not in (0, inf)");
-      require(rpm_low > 0.0 && rpm_high > rpm_low && std::isfinite(rpm_high),
-              "tuning.rpm_low/rpm_high must satisfy 0 < rpm_low < rpm_high");
+      require(order > 0.0 && std::isfinite(order), where, "tuning.order", order, "not in (0, inf)");
+      require(rpm_low > 0.0 && rpm_high > rpm_low && std::isfinite(rpm_high), where,
+              "tuning.rpm_low", rpm_low,
+              "must satisfy 0 < rpm_low < rpm_high = " + format_value(rpm_high));
       break;
     case TuningScheme::table:
-      require(!table.empty(), "tuning.table is empty");
+      require_text(!table.empty(), std::string(where) + ": tuning.table is empty");
       for (std::size_t i = 0; i < table.size(); ++i) {
-        require(table[i].second > 0.0 && std::isfinite(table[i].second),
-                "tuning.table[" + std::to_string(i) + "]: frequency must be > 0");
+        const std::string row = "tuning.table[" + format_value(i) + "]";
+        require(table[i].second > 0.0 && std::isfinite(table[i].second), where, row + ".frequency",
+                table[i].second, "must be > 0");
         if (i > 0) {
-          require(table[i].first > table[i - 1].first,
-                  "tuning.table[" + std::to_string(i) + "]: rpm must increase");
+          require(table[i].first > table[i - 1].first, where, row + ".rpm", table[i].first,
+                  "must increase");
         }
       }
       break;
@@ -107,42 +112,40 @@ double Absorber::stiffness_at(double rpm) const noexcept {
 namespace {
 
 std::string label(const char* kind, std::size_t i, const std::string& name) {
-  return std::string(kind) + "[" + std::to_string(i) + "]" +
-         (name.empty() ? "" : " (" + name + ")");
+  return std::string(kind) + "[" + format_value(i) + "]" + (name.empty() ? "" : " (" + name + ")");
 }
 
-void require_ratio(double r, const std::string& where) {
-  require(std::isfinite(r) && r != 0.0,
-          where + " = " + std::to_string(r) + " must be finite, non-zero");
+void require_ratio(double r, const std::string& where, const char* field) {
+  require(std::isfinite(r) && r != 0.0, where, field, r, "must be finite, non-zero");
 }
 
 }  // namespace
 
 void Network::validate() const {
-  require(!nodes.empty(), "sim::Network: nodes is empty");
+  require_text(!nodes.empty(), "sim::Network: nodes is empty");
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const auto where = "sim::Network: " + label("nodes", i, nodes[i].name);
-    require(!nodes[i].name.empty(), where + ": name is empty");
-    require(index.emplace(nodes[i].name, i).second, where + ": name is not unique");
-    require(nodes[i].inertia > 0.0 && std::isfinite(nodes[i].inertia),
-            where + ": inertia = " + std::to_string(nodes[i].inertia) + " not in (0, inf)");
+    require_text(!nodes[i].name.empty(), where + ": name is empty");
+    require_text(index.emplace(nodes[i].name, i).second, where + ": name is not unique");
+    require(nodes[i].inertia > 0.0 && std::isfinite(nodes[i].inertia), where, "inertia",
+            nodes[i].inertia, "not in (0, inf)");
   }
   const auto known = [&](const std::string& n, const std::string& where, const char* field) {
-    require(index.count(n) == 1, where + ": " + field + " = '" + n + "' is not a node");
+    require(index.count(n) == 1, where, field, "'" + n + "'", "is not a node");
   };
   for (std::size_t i = 0; i < shafts.size(); ++i) {
     const auto& s = shafts[i];
     const auto where = "sim::Network: " + label("shafts", i, s.name);
-    require(!s.name.empty(), where + ": name is empty");
+    require_text(!s.name.empty(), where + ": name is empty");
     known(s.from, where, "from");
     known(s.to, where, "to");
-    require(s.stiffness >= 0.0 && std::isfinite(s.stiffness),
-            where + ": stiffness = " + std::to_string(s.stiffness) + " not in [0, inf)");
-    require(s.damping >= 0.0 && std::isfinite(s.damping),
-            where + ": damping = " + std::to_string(s.damping) + " not in [0, inf)");
-    require_ratio(s.ratio_from, where + ": ratio_from");
-    require_ratio(s.ratio_to, where + ": ratio_to");
+    require(s.stiffness >= 0.0 && std::isfinite(s.stiffness), where, "stiffness", s.stiffness,
+            "not in [0, inf)");
+    require(s.damping >= 0.0 && std::isfinite(s.damping), where, "damping", s.damping,
+            "not in [0, inf)");
+    require_ratio(s.ratio_from, where, "ratio_from");
+    require_ratio(s.ratio_to, where, "ratio_to");
   }
   std::map<std::string, std::string> master_of;
   for (std::size_t i = 0; i < meshes.size(); ++i) {
@@ -150,51 +153,50 @@ void Network::validate() const {
     const auto where = "sim::Network: " + label("meshes", i, m.node);
     known(m.node, where, "node");
     known(m.master, where, "master");
-    require(m.node != m.master, where + ": node is its own master");
-    require(master_of.emplace(m.node, m.master).second, where + ": node is meshed twice");
-    require_ratio(m.ratio, where + ": ratio");
+    require_text(m.node != m.master, where + ": node is its own master");
+    require_text(master_of.emplace(m.node, m.master).second, where + ": node is meshed twice");
+    require_ratio(m.ratio, where, "ratio");
   }
   for (const auto& [node, master] : master_of) {
     std::string cur = master;
     for (std::size_t hops = 0; master_of.count(cur) != 0; ++hops) {
-      require(hops <= meshes.size(), "sim::Network: meshes form a cycle through '" + node + "'");
+      require_text(hops <= meshes.size(),
+                   "sim::Network: meshes form a cycle through '" + node + "'");
       cur = master_of.at(cur);
     }
   }
   for (std::size_t i = 0; i < clutches.size(); ++i) {
     const auto& c = clutches[i];
     const auto where = "sim::Network: " + label("clutches", i, c.name);
-    require(!c.name.empty(), where + ": name is empty");
+    require_text(!c.name.empty(), where + ": name is empty");
     known(c.from, where, "from");
     known(c.to, where, "to");
-    require(c.friction_coefficient >= 0.0 && std::isfinite(c.friction_coefficient),
-            where + ": friction_coefficient must be in [0, inf)");
-    require(c.area >= 0.0 && std::isfinite(c.area), where + ": area must be in [0, inf)");
-    require(c.mean_radius >= 0.0 && std::isfinite(c.mean_radius),
-            where + ": mean_radius must be in [0, inf)");
-    require(c.surfaces >= 1,
-            where + ": surfaces = " + std::to_string(c.surfaces) + " not in [1, inf)");
+    require(c.friction_coefficient >= 0.0 && std::isfinite(c.friction_coefficient), where,
+            "friction_coefficient", c.friction_coefficient, "must be in [0, inf)");
+    require(c.area >= 0.0 && std::isfinite(c.area), where, "area", c.area, "must be in [0, inf)");
+    require(c.mean_radius >= 0.0 && std::isfinite(c.mean_radius), where, "mean_radius",
+            c.mean_radius, "must be in [0, inf)");
+    require(c.surfaces >= 1, where, "surfaces", c.surfaces, "not in [1, inf)");
     c.pressure.validate((where + ": pressure").c_str());
     for (const auto& [t, p] : c.pressure.points) {
-      require(p >= 0.0, where + ": pressure " + std::to_string(p) + " at t = " + std::to_string(t) +
-                            " is negative");
+      require(p >= 0.0, where, "pressure", p, "at t = " + format_value(t) + " is negative");
     }
   }
   for (std::size_t i = 0; i < absorbers.size(); ++i) {
     const auto& a = absorbers[i];
     const auto where = "sim::Network: " + label("absorbers", i, a.name);
-    require(!a.name.empty(), where + ": name is empty");
-    require(index.emplace(a.name, nodes.size() + i).second,
-            where + ": name clashes with a node or absorber");
+    require_text(!a.name.empty(), where + ": name is empty");
+    require_text(index.emplace(a.name, nodes.size() + i).second,
+                 where + ": name clashes with a node or absorber");
     known(a.node, where, "node");
-    require(a.inertia > 0.0 && std::isfinite(a.inertia),
-            where + ": inertia = " + std::to_string(a.inertia) + " not in (0, inf)");
-    require(a.damping >= 0.0 && std::isfinite(a.damping),
-            where + ": damping = " + std::to_string(a.damping) + " not in [0, inf)");
+    require(a.inertia > 0.0 && std::isfinite(a.inertia), where, "inertia", a.inertia,
+            "not in (0, inf)");
+    require(a.damping >= 0.0 && std::isfinite(a.damping), where, "damping", a.damping,
+            "not in [0, inf)");
     try {
       a.tuning.validate();
     } catch (const std::invalid_argument& e) {
-      fail(where + ": " + e.what());
+      fail_text(where + ": " + e.what());
     }
   }
 }
@@ -205,7 +207,7 @@ NodeRef LinearModel::ref(const std::string& name) const {
       return i < nodes.size() ? nodes[i] : NodeRef{absorber_dofs[i - nodes.size()], 1.0};
     }
   }
-  fail("sim::LinearModel: '" + name + "' is not a node or absorber");
+  fail("sim::LinearModel", "name", "'" + name + "'", "is not a node or absorber");
 }
 
 namespace {
@@ -299,8 +301,8 @@ LinearModel assemble(const Network& net, const AssembleOptions& opts) {
 
 Eigen::MatrixXd mass_derivative(const Network& net, const LinearModel& model, std::size_t node,
                                 InertiaVariant variant) {
-  require(node < net.nodes.size(),
-          "sim::mass_derivative: node index " + std::to_string(node) + " out of range");
+  require(node < net.nodes.size(), "sim::mass_derivative", "node", node,
+          "out of range [0, " + format_value(net.nodes.size()) + ")");
   const auto n = static_cast<Eigen::Index>(model.size());
   Eigen::MatrixXd dM = Eigen::MatrixXd::Zero(n, n);
   const Reduction red = reduce(net);

@@ -3,35 +3,29 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
-#include <string>
+
+#include "check.hpp"
 
 namespace sift::sim {
-namespace {
-
-void require(bool ok, const char* field, double value, const char* range) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("sim::RoadLoad: ") + field + " = " +
-                                std::to_string(value) + " not in " + range);
-  }
-}
-
-}  // namespace
 
 void RoadLoad::validate() const {
-  require(rolling_coefficient >= 0.0 && rolling_coefficient < 1.0, "rolling_coefficient",
-          rolling_coefficient, "[0, 1)");
-  require(vehicle_mass > 0.0 && std::isfinite(vehicle_mass), "vehicle_mass", vehicle_mass,
-          "(0, inf)");
-  require(gravity > 0.0 && std::isfinite(gravity), "gravity", gravity, "(0, inf)");
-  require(std::abs(slope) < std::numbers::pi / 2, "slope", slope, "(-pi/2, pi/2)");
-  require(drag_coefficient >= 0.0 && std::isfinite(drag_coefficient), "drag_coefficient",
-          drag_coefficient, "[0, inf)");
-  require(air_density >= 0.0 && std::isfinite(air_density), "air_density", air_density, "[0, inf)");
-  require(frontal_area >= 0.0 && std::isfinite(frontal_area), "frontal_area", frontal_area,
-          "[0, inf)");
-  require(rolling_radius > 0.0 && std::isfinite(rolling_radius), "rolling_radius", rolling_radius,
-          "(0, inf)");
+  constexpr const char* where = "sim::RoadLoad";
+  detail::require(rolling_coefficient >= 0.0 && rolling_coefficient < 1.0, where,
+                  "rolling_coefficient", rolling_coefficient, "not in [0, 1)");
+  detail::require(vehicle_mass > 0.0 && std::isfinite(vehicle_mass), where, "vehicle_mass",
+                  vehicle_mass, "not in (0, inf)");
+  detail::require(gravity > 0.0 && std::isfinite(gravity), where, "gravity", gravity,
+                  "not in (0, inf)");
+  detail::require(std::abs(slope) < std::numbers::pi / 2, where, "slope", slope,
+                  "not in (-pi/2, pi/2)");
+  detail::require(drag_coefficient >= 0.0 && std::isfinite(drag_coefficient), where,
+                  "drag_coefficient", drag_coefficient, "not in [0, inf)");
+  detail::require(air_density >= 0.0 && std::isfinite(air_density), where, "air_density",
+                  air_density, "not in [0, inf)");
+  detail::require(frontal_area >= 0.0 && std::isfinite(frontal_area), where, "frontal_area",
+                  frontal_area, "not in [0, inf)");
+  detail::require(rolling_radius > 0.0 && std::isfinite(rolling_radius), where, "rolling_radius",
+                  rolling_radius, "not in (0, inf)");
 }
 
 double RoadLoad::torque(double wheel_speed) const noexcept {

@@ -14,30 +14,31 @@
 #endif
 
 #include "check.hpp"
+#include "check_text.hpp"
 #include "cvode/integrator.hpp"
 #include "model.hpp"
 
 namespace sift::sim {
 
+using detail::format_value;
 using detail::require;
+using detail::require_text;
 
 void SolverOptions::validate() const {
-  require(std::isfinite(t_start), "sim::SolverOptions: t_start is not finite");
-  require(t_end > t_start && std::isfinite(t_end),
-          "sim::SolverOptions: t_end = " + std::to_string(t_end) +
-              " must exceed t_start = " + std::to_string(t_start));
-  require(output_rate > 0.0 && std::isfinite(output_rate),
-          "sim::SolverOptions: output_rate = " + std::to_string(output_rate) + " not in (0, inf)");
-  require(rtol > 0.0 && rtol < 1.0,
-          "sim::SolverOptions: rtol = " + std::to_string(rtol) + " not in (0, 1)");
-  require(atol > 0.0 && std::isfinite(atol),
-          "sim::SolverOptions: atol = " + std::to_string(atol) + " not in (0, inf)");
-  require(max_step >= 0.0, "sim::SolverOptions: max_step must be >= 0");
-  require(max_steps >= 1, "sim::SolverOptions: max_steps must be >= 1");
-  require(stick_stabilisation >= 0.0 && std::isfinite(stick_stabilisation),
-          "sim::SolverOptions: stick_stabilisation not in [0, inf)");
-  require((t_end - t_start) * output_rate < 1e9,
-          "sim::SolverOptions: more than 1e9 output samples requested");
+  constexpr const char* where = "sim::SolverOptions";
+  require(std::isfinite(t_start), where, "t_start", t_start, "is not finite");
+  require(t_end > t_start && std::isfinite(t_end), where, "t_end", t_end,
+          "must exceed t_start = " + format_value(t_start));
+  require(output_rate > 0.0 && std::isfinite(output_rate), where, "output_rate", output_rate,
+          "not in (0, inf)");
+  require(rtol > 0.0 && rtol < 1.0, where, "rtol", rtol, "not in (0, 1)");
+  require(atol > 0.0 && std::isfinite(atol), where, "atol", atol, "not in (0, inf)");
+  require(max_step >= 0.0, where, "max_step", max_step, "must be >= 0");
+  require(max_steps >= 1, where, "max_steps", max_steps, "must be >= 1");
+  require(stick_stabilisation >= 0.0 && std::isfinite(stick_stabilisation), where,
+          "stick_stabilisation", stick_stabilisation, "not in [0, inf)");
+  require((t_end - t_start) * output_rate < 1e9, where, "(t_end - t_start) * output_rate",
+          (t_end - t_start) * output_rate, "must be < 1e9 output samples");
 }
 
 namespace {
@@ -245,8 +246,8 @@ Channels channels(const SimResult& r) {
 }
 
 void append(SimResult& r, const SimResult& more) {
-  require(r.dofs == more.dofs && r.shafts == more.shafts && r.clutches == more.clutches,
-          "sim::append: results have different channels");
+  require_text(r.dofs == more.dofs && r.shafts == more.shafts && r.clutches == more.clutches,
+               "sim::append: results have different channels");
   std::size_t skip = 0;
   if (!r.t.empty() && !more.t.empty() && std::abs(more.t.front() - r.t.back()) < 1e-12) skip = 1;
   const auto add = static_cast<Eigen::Index>(more.t.size() - skip);

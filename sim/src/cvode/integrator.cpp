@@ -27,6 +27,7 @@
 #if SIFT_CVODE_WORKAROUNDS
 #include <optional>
 
+#include "../check.hpp"
 #include "dense_lu.hpp"
 #include "dense_output.hpp"
 #include "vector_ops.hpp"
@@ -305,7 +306,7 @@ StepOutcome CvodeIntegrator::step(double tstop) {
   }
   if (flag >= 0) return StepOutcome::step;
   d.status = status_of(flag);
-  d.message = flag_name(flag) + " at t = " + std::to_string(t) +
+  d.message = flag_name(flag) + " at t = " + format_value(t) +
               (d.message.empty() ? "" : " (" + d.message + ")");
   return StepOutcome::failure;
 }
