@@ -52,6 +52,14 @@ add_subdirectory(fft)
 add_subdirectory(hht)
 add_subdirectory(sim)
 
+# <sift/version.hpp>, generated from project(VERSION): reachable through every library.
+set(SIFT_GENERATED_INCLUDE_DIR ${PROJECT_BINARY_DIR}/generated/include)
+configure_file(cmake/version.hpp.in ${SIFT_GENERATED_INCLUDE_DIR}/sift/version.hpp @ONLY)
+foreach(lib sift_fft sift_hht sift_sim)
+  target_include_directories(${lib} PUBLIC $<BUILD_INTERFACE:${SIFT_GENERATED_INCLUDE_DIR}>
+                                           $<INSTALL_INTERFACE:include>)
+endforeach()
+
 if(SIFT_BUILD_CLI)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
@@ -86,6 +94,8 @@ if(SIFT_INSTALL)
   foreach(module fft hht sim)
     install(DIRECTORY ${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   endforeach()
+  install(FILES ${SIFT_GENERATED_INCLUDE_DIR}/sift/version.hpp
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sift)
   install(EXPORT siftTargets NAMESPACE sift:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sift)
   export(EXPORT siftTargets NAMESPACE sift:: FILE ${PROJECT_BINARY_DIR}/siftTargets.cmake)
   configure_package_config_file(cmake/siftConfig.cmake.in ${PROJECT_BINARY_DIR}/siftConfig.cmake

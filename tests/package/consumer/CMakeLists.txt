@@ -6,3 +6,5 @@ find_package(sift 0.1 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE sift::fft sift::hht sift::sim)
 target_compile_features(consumer PRIVATE cxx_std_20)
+# main.cpp checks the installed <sift/version.hpp> against the version find_package found.
+target_compile_definitions(consumer PRIVATE SIFT_EXPECTED_VERSION="${sift_VERSION}")

@@ -2,16 +2,20 @@
 // Uses each installed library once and checks an analytic result, so that a package that
 // links but computes nothing useful fails too: the FFT of a bin-centred tone, the EMD of two
 // well-separated tones (completeness), and the closed-form frequency of two inertias on a shaft.
+// It prints the version from the generated <sift/version.hpp> and, when the build passes
+// SIFT_EXPECTED_VERSION (the version CMake found), fails if the two differ.
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <numbers>
+#include <string_view>
 #include <vector>
 
 #include "sift/fft/plan.hpp"
 #include "sift/hht/emd.hpp"
 #include "sift/sim/modes.hpp"
 #include "sift/sim/network.hpp"
+#include "sift/version.hpp"
 
 int main() {
   const std::size_t n = 1024;
@@ -40,8 +44,15 @@ int main() {
   const double f = std::sqrt(1.0e4 * (1.0 / 0.5 + 1.0 / 2.0)) / (2.0 * std::numbers::pi);
   const bool sim_ok = modes.size() == 2 && std::abs(modes[1].frequency - f) < 1e-9 * f;
 
-  std::printf("fft %s, emd %s (%zu IMFs, completeness %.2e), sim %s (%.6f Hz)\n",
+#ifdef SIFT_EXPECTED_VERSION
+  const bool version_ok = sift::version_string == std::string_view{SIFT_EXPECTED_VERSION};
+#else
+  const bool version_ok = true;
+#endif
+
+  std::printf("sift %s%s: fft %s, emd %s (%zu IMFs, completeness %.2e), sim %s (%.6f Hz)\n",
+              sift::version_string.data(), version_ok ? "" : " (not the version CMake found)",
               fft_ok ? "ok" : "FAIL", emd_ok ? "ok" : "FAIL", d.size(), worst,
               sim_ok ? "ok" : "FAIL", modes.size() == 2 ? modes[1].frequency : 0.0);
-  return fft_ok && emd_ok && sim_ok ? 0 : 1;
+  return fft_ok && emd_ok && sim_ok && version_ok ? 0 : 1;
 }
