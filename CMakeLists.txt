@@ -30,7 +30,8 @@ endif()
 # SUNDIALS (preset plain-sundials, `make plain-sundials`).
 option(SIFT_CVODE_WORKAROUNDS "Sift's vector ops, dense LU and dense output for a -O0 SUNDIALS" ON)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Only as the top-level project: a parent project's build type is the parent's to choose.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 

@@ -76,3 +76,14 @@ if(SIFT_INSTALL AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
   set_tests_properties(PackageConsumer PROPERTIES LABELS package TIMEOUT 600)
 endif()
+# ... and so does the source tree for a project that add_subdirectory()s it (the libraries are
+# compiled again there, on two jobs: about 2.5 CPU minutes, so a generous timeout for a loaded
+# machine). Skipped under sanitizers too, where it would only repeat the release run's check.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME PackageSubdirectory
+           COMMAND ${CMAKE_COMMAND} -DMODE=subdirectory -DROOT=${PROJECT_SOURCE_DIR}
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-subdirectory -DJOBS=2
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+  set_tests_properties(PackageSubdirectory PROPERTIES LABELS package TIMEOUT 1500)
+endif()
