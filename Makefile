@@ -4,6 +4,7 @@
 #   make test   install, build Release, run the whole test suite through ctest
 #   make asan   the test suite under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make plain-sundials  the sim tests with SUNDIALS' own kernels (SIFT_CVODE_WORKAROUNDS=OFF)
+#   make tidy   clang-tidy-14 (.clang-tidy) over the library sources; fails on any finding
 #   make format / format-check, make fuzz, make bench, make clean
 # Packages come from .ci/packages.txt (the one list; .ci/run reads it too).
 JOBS ?= $(shell nproc)
@@ -12,7 +13,7 @@ FUZZ_SECONDS ?= 60
 SIFT := build/release/bin/sift
 FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null | grep -v '^tests/include_check/bad_tree/')
 
-.PHONY: all deps configure build demo study test asan plain-sundials format format-check fuzz bench clean
+.PHONY: all deps configure build demo study test asan plain-sundials tidy format format-check fuzz bench clean
 
 all: build
 
@@ -45,6 +46,21 @@ plain-sundials: deps
 	cmake --preset plain-sundials $(CMAKE_ARGS)
 	cmake --build --preset plain-sundials -j $(JOBS)
 	ctest --preset plain-sundials -j $(JOBS)
+
+# The library sources (the files their CMakeLists compile) and, through .clang-tidy's
+# HeaderFilterRegex, the Sift headers they include; compile commands from the configure-only
+# `tidy` preset, so clang-tidy sees clang++-14's own flags whatever build/release was given.
+TIDY_FILES = $(wildcard fft/src/*.cpp hht/src/*.cpp sim/src/*.cpp sim/src/cvode/*.cpp)
+tidy:
+	@command -v clang-tidy-14 >/dev/null || { echo "make tidy: needs clang-tidy-14 (apt-get install clang-tidy-14)" >&2; exit 1; }
+	@cmake --preset tidy >/dev/null
+	@echo "tidy: clang-tidy-14 over $(words $(TIDY_FILES)) files of fft/src, hht/src, sim/src ($(JOBS) jobs)"
+	@start=$$(date +%s); \
+	printf '%s\n' $(TIDY_FILES) | xargs -P $(JOBS) -n 1 clang-tidy-14 -p build/tidy --quiet \
+	  > build/tidy/tidy.log 2>&1; rc=$$?; \
+	grep -v -e ' warnings\{0,1\} generated\.$$' build/tidy/tidy.log; \
+	echo "tidy: $$( [ $$rc -eq 0 ] && echo 'no findings' || echo 'FINDINGS (above)' ) in $$(( $$(date +%s) - start )) s"; \
+	exit $$rc
 
 format:
 	clang-format -i $(FORMAT_FILES)
