@@ -50,7 +50,9 @@ plain-sundials: deps
 # The library sources (the files their CMakeLists compile) and, through .clang-tidy's
 # HeaderFilterRegex, the Sift headers they include; compile commands from the configure-only
 # `tidy` preset, so clang-tidy sees clang++-14's own flags whatever build/release was given.
-TIDY_FILES = $(wildcard fft/src/*.cpp hht/src/*.cpp sim/src/*.cpp sim/src/cvode/*.cpp)
+# sim/ first: three of its files (Eigen's eigensolver, fixed-size kernels) take 20 s each, a
+# third of the whole, and should not be the last ones left running.
+TIDY_FILES = $(wildcard sim/src/*.cpp sim/src/cvode/*.cpp hht/src/*.cpp fft/src/*.cpp)
 tidy:
 	@command -v clang-tidy-14 >/dev/null || { echo "make tidy: needs clang-tidy-14 (apt-get install clang-tidy-14)" >&2; exit 1; }
 	@cmake --preset tidy >/dev/null
