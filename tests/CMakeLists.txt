@@ -77,8 +77,9 @@ if(SIFT_INSTALL AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set_tests_properties(PackageConsumer PROPERTIES LABELS package TIMEOUT 600)
 endif()
 # ... and so does the source tree for a project that add_subdirectory()s it (the libraries are
-# compiled again there, on two jobs: about 2.5 CPU minutes, so a generous timeout for a loaded
-# machine). Skipped under sanitizers too, where it would only repeat the release run's check.
+# compiled again there, on two jobs: about 2 CPU minutes, 63 s on two quiet cores, hence a
+# generous timeout for a loaded machine). Skipped under sanitizers too, where it would only
+# repeat the release run's check.
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME PackageSubdirectory
            COMMAND ${CMAKE_COMMAND} -DMODE=subdirectory -DROOT=${PROJECT_SOURCE_DIR}
