@@ -21,7 +21,6 @@ sift_target_warnings(sift_pipeline)
 
 file(GLOB SIFT_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp)
 add_library(sift_study STATIC ${SIFT_STUDY_SOURCES})
-target_compile_definitions(sift_study PRIVATE SIFT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sift_study PUBLIC sift_pipeline)
 sift_target_warnings(sift_study)
 
@@ -34,7 +33,6 @@ sift_target_warnings(sift_app)
 
 file(GLOB SIFT_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/commands/*.cpp)
 add_executable(sift ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp ${SIFT_COMMAND_SOURCES})
-target_compile_definitions(sift PRIVATE SIFT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sift PRIVATE sift_app CLI11::CLI11)
 sift_target_warnings(sift)
 set_target_properties(sift PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -14,12 +14,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/modes.hpp"
 #include "sift/sim/network.hpp"
 
 namespace sim = sift::sim;
-namespace dc = sift::sim::dct;
+namespace dc = sift::sim::dual_clutch;
 
 int main() {
   constexpr int gear = 3;

@@ -37,7 +37,7 @@ int main() {
   const auto s = fft::spectrogram(x, opts, fft::SpectrumScaling::peak);
   const auto ridge =
       fft::track_ridge(s, {.band = {.fmin = 20.0, .fmax = 200.0}, .max_rate = 100.0});
-  const auto steady = fft::dominant_frequency(s, {.band = {.fmin = 250.0, .fmax = 350.0}});
+  const auto steady = fft::dominant_track(s, {.band = {.fmin = 250.0, .fmax = 350.0}});
 
   std::printf("stft: %zu frames x %zu bins, bin spacing %.6f Hz\n", s.frames(), s.bins(),
               s.freqs[1]);
@@ -53,7 +53,7 @@ int main() {
   std::printf("ridge: largest error over 0.2-1.8 s %.6f Hz\n", worst);
   const std::size_t mid = s.frames() / 2;
   std::printf("tone: %.6f Hz, amplitude %.6f at t = %.3f s\n", steady.freqs[mid],
-              steady.amplitudes[mid], steady.times[mid]);
+              steady.values[mid], steady.times[mid]);
 
   // Parseval on the whole signal, with a plan (forward unscaled: X_k = sum_j x_j e^{-2 pi i jk/n}).
   const fft::RealPlan plan(n);

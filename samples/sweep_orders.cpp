@@ -19,12 +19,12 @@
 
 #include "sift/hht/emd.hpp"
 #include "sift/hht/instantaneous.hpp"
-#include "sift/sim/dct.hpp"
+#include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/simulate.hpp"
 
 namespace hht = sift::hht;
 namespace sim = sift::sim;
-namespace dc = sift::sim::dct;
+namespace dc = sift::sim::dual_clutch;
 
 namespace {
 

@@ -14,6 +14,7 @@
 #include "app/args.hpp"
 #include "app/command.hpp"
 #include "pipeline/errors.hpp"
+#include "sift/version.hpp"
 
 namespace {
 
@@ -47,7 +48,7 @@ int main(int argc, char** argv) {
       "torsional powertrain simulator (dual-clutch transmission) that feeds them.\n"
       "Run 'sift COMMAND --help' for the options of a command.",
       "sift"};
-  app.set_version_flag("-V,--version", std::string("sift ") + SIFT_VERSION);
+  app.set_version_flag("-V,--version", std::string("sift ") + SIFT_VERSION_STRING);
   app.add_flag("-q,--quiet", globals.quiet, "No progress bars or notes on stderr");
   app.option_defaults()->always_capture_default();  // provenance records every default
   app.require_subcommand(1);

@@ -8,7 +8,7 @@ set_target_properties(sift_io PROPERTIES EXPORT_NAME io)
 target_include_directories(sift_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(sift_io PUBLIC cxx_std_20)
-target_compile_definitions(sift_io PRIVATE SIFT_VERSION="${PROJECT_VERSION}")
+target_include_directories(sift_io PUBLIC $<BUILD_INTERFACE:${SIFT_GENERATED_INCLUDE_DIR}>)  # sift/version.hpp
 target_link_libraries(sift_io PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                               PRIVATE fmt::fmt PkgConfig::SNDFILE)
 sift_target_warnings(sift_io)

@@ -13,6 +13,7 @@
 #include "sift/io/error.hpp"
 #include "sift/io/npy.hpp"
 #include "sift/io/paths.hpp"
+#include "sift/version.hpp"
 
 namespace sift::io {
 namespace {
@@ -32,7 +33,8 @@ void check_table(const Table& t, const std::string& path) {
 nlohmann::json provenance_json(const Provenance& p) {
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [k, v] : p.parameters) params[k] = v;
-  return {{"command", p.command_line}, {"parameters", params}, {"sift_version", SIFT_VERSION}};
+  return {
+      {"command", p.command_line}, {"parameters", params}, {"sift_version", SIFT_VERSION_STRING}};
 }
 
 void write_bytes(AtomicFile& f, const char* data, std::size_t n) {
@@ -52,7 +54,7 @@ void write_csv(const std::string& path, const Table& t, const Provenance& p) {
   check_table(t, path);
   AtomicFile f(path);
   fmt::memory_buffer buf;
-  fmt::format_to(std::back_inserter(buf), "# sift {}\n", SIFT_VERSION);
+  fmt::format_to(std::back_inserter(buf), "# sift {}\n", SIFT_VERSION_STRING);
   if (!p.command_line.empty()) {
     fmt::format_to(std::back_inserter(buf), "# command: {}\n", p.command_line);
   }
@@ -184,7 +186,7 @@ void write_audio(const std::string& path, const std::vector<std::vector<double>>
     }
     sf_command(out.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
     if (!comment.empty()) sf_set_string(out.get(), SF_STR_COMMENT, comment.c_str());
-    sf_set_string(out.get(), SF_STR_SOFTWARE, "sift " SIFT_VERSION);
+    sf_set_string(out.get(), SF_STR_SOFTWARE, "sift " SIFT_VERSION_STRING);
     constexpr std::size_t kBlock = 1 << 15;
     const std::size_t nch = channels.size();
     std::vector<double> block(kBlock * nch);

@@ -31,9 +31,12 @@ class DkySource {
   virtual void get_dky(double t) = 0;
   /// tn, h and q of the last internal step (CVodeGetCurrentTime, -GetLastStep, -GetLastOrder).
   virtual void last_step(double& tn, double& h, int& q) = 0;
+  virtual ~DkySource() = default;
 
  protected:
-  ~DkySource() = default;
+  DkySource() = default;
+  DkySource(const DkySource&) = default;
+  DkySource& operator=(const DkySource&) = default;
 };
 
 class NordsieckOutput {

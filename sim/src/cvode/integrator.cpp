@@ -118,7 +118,7 @@ struct CvodeIntegrator::Impl {
   struct Dky final : DkySource {
     const Impl& d;
     explicit Dky(const Impl& i) : d(i) {}
-    void get_dky(double t) override { d.get_dky(t, 0); }
+    void get_dky(double at) override { d.get_dky(at, 0); }
     void last_step(double& tn, double& h, int& q) override {
       d.check(CVodeGetCurrentTime(d.mem.get(), &tn), "CVodeGetCurrentTime");
       d.check(CVodeGetLastStep(d.mem.get(), &h), "CVodeGetLastStep");
