@@ -24,10 +24,11 @@
 #include <type_traits>
 #include <vector>
 
+#include "../check.hpp"
+
 #if SIFT_CVODE_WORKAROUNDS
 #include <optional>
 
-#include "../check.hpp"
 #include "dense_lu.hpp"
 #include "dense_output.hpp"
 #include "vector_ops.hpp"
