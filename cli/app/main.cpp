@@ -13,7 +13,9 @@
 
 #include "app/args.hpp"
 #include "app/command.hpp"
+#include "app/interrupt.hpp"
 #include "pipeline/errors.hpp"
+#include "sift/io/transaction.hpp"
 #include "sift/version.hpp"
 
 namespace {
@@ -35,6 +37,7 @@ void keep_freed_memory() noexcept {
 
 int main(int argc, char** argv) {
   using namespace sift::cli;
+  install_interrupt_cleanup();
   keep_freed_memory();
   Globals globals;
   for (int i = 0; i < argc; ++i) {
@@ -58,7 +61,11 @@ int main(int argc, char** argv) {
   for (const auto& c : sorted(command_registry())) c.setup(root, globals);
 
   try {
+    // The commands run inside the parse (as CLI11 callbacks); everything they write lands
+    // when it returns, together, or not at all.
+    sift::io::OutputTransaction outputs;
     app.parse(argc, argv);
+    outputs.commit();
   } catch (const CLI::ParseError& e) {
     // CLI11's own codes run from 100 upwards; usage errors are 2 here, help/version are 0.
     const int code = app.exit(e);

@@ -5,11 +5,9 @@
 
 #include <fmt/core.h>
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
-#include <system_error>
 
 #include "pipeline/errors.hpp"
 #include "sift/io/atomic_file.hpp"
@@ -117,23 +115,6 @@ const std::vector<Stage>& stages() {
 
 namespace {
 
-/// A sibling of `outdir` that does not exist yet: OUTDIR.partial-<pid>[-k].
-fs::path temporary_sibling(const fs::path& outdir) {
-  const std::string base = outdir.filename().string();
-  for (int k = 0;; ++k) {
-    fs::path p =
-        outdir.parent_path() / (k == 0 ? fmt::format(".{}.partial-{}", base, ::getpid())
-                                       : fmt::format(".{}.partial-{}-{}", base, ::getpid(), k));
-    if (!fs::exists(p)) return p;
-  }
-}
-
-/// Removes a folder tree, quietly (used on the failure path).
-void remove_quietly(const fs::path& p) {
-  std::error_code ec;
-  fs::remove_all(p, ec);
-}
-
 std::string iso_time_now() {
   const auto t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -164,32 +145,11 @@ void run_study(const fs::path& outdir_in, const Options& opts, const std::vector
     if (wanted) chosen.push_back(&s);
   }
 
-  // Where.
-  if (outdir_in.empty()) throw InputError("study: OUTDIR is empty; give a folder to write into");
-  const fs::path outdir = fs::absolute(outdir_in).lexically_normal();
-  const fs::path parent = outdir.parent_path();
-  if (!fs::is_directory(parent))
-    throw InputError(fmt::format("{}: its folder {} does not exist; create it first",
-                                 outdir_in.string(), parent.string()));
-  if (::access(parent.c_str(), W_OK) != 0)
-    throw InputError(
-        fmt::format("{}: its folder {} is not writable", outdir_in.string(), parent.string()));
-  if (fs::exists(outdir)) {
-    if (!fs::is_directory(outdir))
-      throw InputError(fmt::format("{}: exists and is not a folder", outdir_in.string()));
-    if (!fs::is_empty(outdir) && !force)
-      throw InputError(fmt::format(
-          "{}: folder exists and is not empty; choose another or pass --force to replace it",
-          outdir_in.string()));
-  }
-
-  const fs::path work = temporary_sibling(outdir);
-  std::error_code made;
-  fs::create_directory(work, made);
-  if (made)
-    throw InputError(fmt::format("{}: cannot create a folder beside it ({}): {}",
-                                 outdir_in.string(), work.filename().string(), made.message()));
-  try {
+  // Where: built under a hidden name and moved into place only when complete (and, inside
+  // the program's transaction, only when the whole command has succeeded).
+  io::AtomicFolder folder(outdir_in.string(), force);
+  const fs::path work(folder.work_path());
+  {
     Context ctx(work, opts);
     double total_weight = 0.0;
     for (const Stage* s : chosen) total_weight += s->weight;
@@ -237,20 +197,7 @@ void run_study(const fs::path& outdir_in, const Options& opts, const std::vector
     report.stream() << intro.markdown() << ctx.report().markdown();
     report.commit();
 
-    // Into place: an old folder (empty, or replaced with --force) goes only after the new
-    // one is complete.
-    if (fs::exists(outdir)) {
-      const fs::path old =
-          temporary_sibling(outdir.parent_path() / (outdir.filename().string() + ".old"));
-      fs::rename(outdir, old);
-      fs::rename(work, outdir);
-      remove_quietly(old);
-    } else {
-      fs::rename(work, outdir);
-    }
-  } catch (...) {
-    remove_quietly(work);
-    throw;
+    folder.commit();
   }
 }
 

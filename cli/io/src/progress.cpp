@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 namespace sift::io {
 
@@ -52,8 +53,15 @@ void Progress::draw(std::size_t done, bool final) {
   const int filled = static_cast<int>(frac * kWidth);
   const double secs =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  fmt::print(stderr, "\r{} [{:#<{}}{:.<{}}] {:3.0f}% {:.1f} s{}", label_, "", filled, "",
-             kWidth - filled, 100.0 * frac, secs, final ? "\n" : "");
+  // The time left, once there is enough of a run to extrapolate from (a steady rate is the
+  // assumption; every caller's unit of work is of roughly constant cost).
+  std::string eta;
+  if (!final && frac >= 0.01 && frac < 1.0 && secs >= 1.0) {
+    eta = fmt::format(", ETA {:.0f} s", secs * (1.0 - frac) / frac);
+  }
+  // The trailing spaces wipe what a longer previous frame (a longer ETA) left on the line.
+  fmt::print(stderr, "\r{} [{:#<{}}{:.<{}}] {:3.0f}% {:.1f} s{}{}", label_, "", filled, "",
+             kWidth - filled, 100.0 * frac, secs, eta, final ? "        \n" : "   ");
   std::fflush(stderr);
   drawn_ = true;
 }
