@@ -66,7 +66,11 @@ void Context::csv(const std::string& name, const io::Table& t,
                   const std::vector<std::pair<std::string, std::string>>& parameters) {
   io::Provenance prov{.command_line = opts_.command_line, .parameters = {{"stage", stage_}}};
   prov.parameters.insert(prov.parameters.end(), parameters.begin(), parameters.end());
-  io::write_csv(path(name), t, prov);
+  // The study's tables put the paper's numbers beside Sift's; NaN is a number the paper does
+  // not give (or a case that does not arise), written as "nan".
+  io::Table table = t;
+  table.nan_is_missing = true;
+  io::write_csv(path(name), table, prov);
 }
 
 void Context::png(const std::string& name, const plot::Figure& fig, int width, int height) {

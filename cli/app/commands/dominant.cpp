@@ -287,6 +287,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   if (!a.output.empty()) {
     sift::io::Table shifted = res.table;
     for (double& v : shifted.columns[0]) v += ch.start_time.value_or(0.0);
+    shifted.nan_is_missing = true;  // a step without a ridge, an order outside the run's speeds
     sift::io::write_table(a.output, shifted, sift::cli::provenance(cmd, g));
   }
   if (map) {

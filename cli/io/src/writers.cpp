@@ -5,9 +5,11 @@
 #include <fmt/format.h>
 #include <sndfile.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "sift/io/atomic_file.hpp"
 #include "sift/io/error.hpp"
@@ -23,9 +25,19 @@ void check_table(const Table& t, const std::string& path) {
     throw std::logic_error(fmt::format("{}: table has {} names for {} columns", path,
                                        t.names.size(), t.columns.size()));
   }
-  for (const auto& c : t.columns) {
+  for (std::size_t k = 0; k < t.columns.size(); ++k) {
+    const auto& c = t.columns[k];
     if (c.size() != t.rows()) {
       throw std::logic_error(fmt::format("{}: table columns differ in length", path));
+    }
+    const auto bad = std::find_if(c.begin(), c.end(), [&](double v) {
+      return std::isinf(v) || (std::isnan(v) && !t.nan_is_missing);
+    });
+    if (bad != c.end()) {
+      throw std::runtime_error(fmt::format(
+          "{}: the result holds {} (column '{}', row {}): the computation overflowed or "
+          "failed; nothing was written",
+          path, *bad, t.names[k], bad - c.begin() + 1));
     }
   }
 }
@@ -95,6 +107,12 @@ void write_npy_to(AtomicFile& f, const double* data, std::size_t rows, std::size
 }  // namespace
 
 void write_npy(const std::string& path, const Eigen::MatrixXd& m) {
+  if (!m.allFinite()) {
+    throw std::runtime_error(fmt::format(
+        "{}: the result holds non-finite numbers: the computation overflowed or failed; "
+        "nothing was written",
+        path));
+  }
   AtomicFile f(path);
   write_npy_to(f, m.data(), static_cast<std::size_t>(m.rows()), static_cast<std::size_t>(m.cols()),
                /*fortran_order=*/true);

@@ -24,10 +24,13 @@ struct Provenance {
 /// Sample encodings for audio output.
 enum class AudioEncoding { float32, pcm24 };
 
+/// The table writers refuse (std::runtime_error, naming the column and row) ±Inf, and NaN
+/// unless the table says NaN means "no value" (Table::nan_is_missing).
 /// CSV: '#'-prefixed provenance lines, a header row of names, then the rows. Numbers are
 /// written with 17 significant digits (round-trip exact).
 void write_csv(const std::string& path, const Table& t, const Provenance& p);
-/// NPY 1.0 of a rows x cols matrix, little-endian '<f8'. Eigen matrices are column-major, so
+/// NPY 1.0 of a rows x cols matrix, little-endian '<f8'; refuses (std::runtime_error) a
+/// matrix that is not all finite. Eigen matrices are column-major, so
 /// they are written with fortran_order True and no copy.
 void write_npy(const std::string& path, const Eigen::MatrixXd& m);
 /// A Table as an NPY matrix (rows x columns) plus `<path>.json` holding the column names,
