@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Audio through libsndfile: WAV, FLAC, AIFF, RF64, OGG/Vorbis and whatever else the installed
 // libsndfile reads. Integer PCM is scaled to [-1, 1) (libsndfile's normalisation); float data
-// is returned as stored. Files are read in blocks of 64 Ki frames.
+// is returned as stored. Files are read in blocks of at most 256 Ki samples (2 MB).
 #include <fmt/core.h>
 #include <sndfile.h>
 
@@ -10,14 +10,15 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string_view>
 #include <utility>
 
 #include "sift/io/error.hpp"
+#include "sift/io/limits.hpp"
 #include "sift/io/paths.hpp"
+#include "sift/io/quote.hpp"
 #include "sift/io/signal.hpp"
 
 namespace sift::io {
@@ -56,8 +57,8 @@ void check_truncation(SNDFILE* file, const std::string& path, std::size_t frames
     if (!container && line.find("(should be") != std::string_view::npos) {
       throw Error(
           fmt::format("{}: truncated: the audio data is shorter than the header "
-                      "says ({} frames present; libsndfile: '{}')",
-                      path, frames_read, std::string(line)));
+                      "says ({} frames present; libsndfile: {})",
+                      printable(path), frames_read, io::quoted(line)));
     }
   }
 }
@@ -66,23 +67,78 @@ void check_truncation(SNDFILE* file, const std::string& path, std::size_t frames
 
 namespace {
 
-/// Everything after sf_open: shared by the file and the in-memory readers.
-Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
-                   const ReadOptions& opts) {
-  if (info.channels <= 0 || info.samplerate <= 0) {
-    throw Error(
-        fmt::format("{}: header gives {} channels at {} Hz", path, info.channels, info.samplerate));
+/// Bytes per stored sample of the uncompressed formats (whose sample count the file size
+/// bounds), 0 for compressed or unknown ones (FLAC, whose subtype PCM_24 names the decoded
+/// width, Vorbis, ADPCM, ...).
+std::size_t stored_sample_bytes(int format) {
+  switch (format & SF_FORMAT_TYPEMASK) {
+    case SF_FORMAT_WAV:
+    case SF_FORMAT_WAVEX:
+    case SF_FORMAT_AIFF:
+    case SF_FORMAT_AU:
+    case SF_FORMAT_RAW:
+    case SF_FORMAT_W64:
+    case SF_FORMAT_RF64:
+    case SF_FORMAT_CAF:
+    case SF_FORMAT_IRCAM:
+    case SF_FORMAT_NIST:
+      break;
+    default:
+      return 0;
   }
-  if (info.frames <= 0) throw Error(fmt::format("{}: no audio frames", path));
+  switch (format & SF_FORMAT_SUBMASK) {
+    case SF_FORMAT_PCM_S8:
+    case SF_FORMAT_PCM_U8:
+    case SF_FORMAT_ULAW:
+    case SF_FORMAT_ALAW:
+      return 1;
+    case SF_FORMAT_PCM_16:
+      return 2;
+    case SF_FORMAT_PCM_24:
+      return 3;
+    case SF_FORMAT_PCM_32:
+    case SF_FORMAT_FLOAT:
+      return 4;
+    case SF_FORMAT_DOUBLE:
+      return 8;
+    default:
+      return 0;
+  }
+}
+
+/// Everything after sf_open: shared by the file and the in-memory readers. `file_bytes` is
+/// the size of the file (or image), the bound on what it can hold.
+Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
+                   std::uint64_t file_bytes, const ReadOptions& opts) {
+  const std::string where = printable(path);
+  if (info.channels <= 0 || info.samplerate <= 0) {
+    throw Error(fmt::format("{}: header gives {} channels at {} Hz", where, info.channels,
+                            info.samplerate));
+  }
+  if (info.frames <= 0) throw Error(fmt::format("{}: no audio frames", where));
   if (opts.sample_rate && std::abs(*opts.sample_rate - info.samplerate) > 1e-9 * info.samplerate) {
-    throw Error(fmt::format("{}: --fs {} Hz disagrees with the file's {} Hz; drop --fs", path,
+    throw Error(fmt::format("{}: --fs {} Hz disagrees with the file's {} Hz; drop --fs", where,
                             *opts.sample_rate, info.samplerate));
   }
   const auto channels = static_cast<std::size_t>(info.channels);
   const auto frames = static_cast<std::size_t>(info.frames);
   if (channels > 4096) {
-    throw Error(fmt::format("{}: {} channels is more than Sift handles", path, channels));
+    throw Error(fmt::format("{}: {} channels is more than Sift handles", where, channels));
   }
+  // What the header claims, against what the file can hold and the memory limit, before any
+  // allocation. Uncompressed samples take a known number of bytes each; compressed ones
+  // (FLAC, Vorbis) have no useful bound, so only the memory limit applies to them and memory
+  // is reserved only as fast as samples are actually decoded.
+  const double samples = static_cast<double>(frames) * static_cast<double>(channels);
+  const std::size_t stored = stored_sample_bytes(info.format);
+  if (stored > 0 && samples * static_cast<double>(stored) > static_cast<double>(file_bytes)) {
+    throw Error(fmt::format(
+        "{}: the header claims {} frames of {} channel{} ({:.0f} bytes of samples), more than "
+        "the file's {} bytes hold; the file is truncated or its header is corrupt",
+        where, frames, channels, channels == 1 ? "" : "s", samples * static_cast<double>(stored),
+        file_bytes));
+  }
+  check_memory(8.0 * samples, where, "the samples are decoded as 8-byte numbers");
   Signal s;
   s.path = path;
   s.format = format_name(info.format);
@@ -90,14 +146,22 @@ Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
   s.channels.assign(channels, {});
   for (std::size_t c = 0; c < channels; ++c) s.channel_names.push_back(fmt::format("ch{}", c + 1));
 
-  // Read in blocks; reserve only up to what a block-wise read has shown to exist, so that a
-  // corrupt header promising 2^60 frames cannot make us allocate before reading.
-  constexpr std::size_t kBlock = 1 << 16;
-  for (auto& c : s.channels) c.reserve(std::min(frames, kBlock * 16));
-  std::vector<double> block(kBlock * channels);
+  // Read in blocks of at most kBlockSamples samples (2 MB of doubles, whatever the channel
+  // count). Reserve what the header claims when the file size has bounded it; otherwise only
+  // what one byte per sample of the file could hold, and let the vectors grow as data comes.
+  constexpr std::size_t kBlockSamples = std::size_t{1} << 18;
+  const std::size_t block_frames = std::max<std::size_t>(1, kBlockSamples / channels);
+  const std::size_t reserve =
+      stored > 0 ? frames
+                 : std::min<std::size_t>(
+                       frames, std::max<std::size_t>(
+                                   block_frames, static_cast<std::size_t>(file_bytes) / channels));
+  for (auto& c : s.channels) c.reserve(reserve);
+  std::vector<double> block(block_frames * channels);
   std::size_t total = 0;
   while (true) {
-    const sf_count_t got = sf_readf_double(file, block.data(), static_cast<sf_count_t>(kBlock));
+    const sf_count_t got =
+        sf_readf_double(file, block.data(), static_cast<sf_count_t>(block_frames));
     if (got <= 0) break;
     const auto n = static_cast<std::size_t>(got);
     for (std::size_t i = 0; i < n; ++i) {
@@ -106,13 +170,14 @@ Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
     total += n;
   }
   if (sf_error(file) != SF_ERR_NO_ERROR) {
-    throw Error(fmt::format("{}: read failed after {} frames: {}", path, total, sf_strerror(file)));
+    throw Error(fmt::format("{}: read failed after {} frames: {}", where, total,
+                            printable(sf_strerror(file))));
   }
   if (total < frames) {
     throw Error(
         fmt::format("{}: truncated: the header promises {} frames, only {} are "
                     "present",
-                    path, frames, total));
+                    where, frames, total));
   }
   // A data chunk that runs past the end of the file: libsndfile shortens `frames` to what is
   // there and notes "data : N (should be M)" in its log. Container sizes (RIFF/FORM/RF64) are
@@ -123,7 +188,10 @@ Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
       {SF_STR_SOFTWARE, "software"}, {SF_STR_DATE, "date"},       {SF_STR_COPYRIGHT, "copyright"},
       {SF_STR_ALBUM, "album"},       {SF_STR_LICENSE, "license"}, {SF_STR_GENRE, "genre"}};
   for (const auto& [id, key] : kStrings) {
-    if (const char* v = sf_get_string(file, id); v != nullptr && *v != '\0') s.metadata[key] = v;
+    // Kept printable (io::printable): metadata is printed (sift info) and written to JSON.
+    if (const char* v = sf_get_string(file, id); v != nullptr && *v != '\0') {
+      s.metadata[key] = printable(v);
+    }
   }
   return s;
 }
@@ -174,7 +242,7 @@ void check_riff_chunks(ReadAt&& read_at, std::uint64_t size, const std::string& 
            (static_cast<std::uint64_t>(p[2]) << 16) | (static_cast<std::uint64_t>(p[3]) << 24);
   };
   auto bad = [&](const std::string& why) {
-    return Error(fmt::format("{}: malformed WAV: {}", name, why));
+    return Error(fmt::format("{}: malformed WAV: {}", printable(name), why));
   };
   std::uint64_t pos = 12;
   for (int chunks = 0; pos + 8 <= size; ++chunks) {
@@ -186,7 +254,8 @@ void check_riff_chunks(ReadAt&& read_at, std::uint64_t size, const std::string& 
     const std::uint64_t body = pos + 8;
     if (id == "data") return;  // audio follows; its length is checked after reading
     if (len > size - body) {
-      throw bad(fmt::format("chunk '{}' claims {} bytes, {} remain", id, len, size - body));
+      throw bad(
+          fmt::format("chunk {} claims {} bytes, {} remain", io::quoted(id), len, size - body));
     }
     if (id == "LIST" && len >= 4) {
       const std::uint64_t end = body + len;
@@ -208,10 +277,10 @@ void check_riff_chunks(ReadAt&& read_at, std::uint64_t size, const std::string& 
 }  // namespace
 
 Signal read_audio(const std::string& path, const ReadOptions& opts) {
-  check_readable(path);
+  const std::uint64_t size = check_readable(path);
   {
     std::ifstream in(path, std::ios::binary);
-    const auto size = static_cast<std::uint64_t>(std::filesystem::file_size(path));
+    if (!in) throw Error(fmt::format("{}: cannot open", printable(path)));
     check_riff_chunks(
         [&](std::uint64_t off, unsigned char* buf, std::size_t n) {
           in.clear();
@@ -224,9 +293,10 @@ Signal read_audio(const std::string& path, const ReadOptions& opts) {
   SF_INFO info{};
   SndfilePtr file(sf_open(path.c_str(), SFM_READ, &info));
   if (!file) {
-    throw Error(fmt::format("{}: not a readable audio file ({})", path, sf_strerror(nullptr)));
+    throw Error(fmt::format("{}: not a readable audio file ({})", printable(path),
+                            printable(sf_strerror(nullptr))));
   }
-  return read_opened(file.get(), info, path, opts);
+  return read_opened(file.get(), info, path, size, opts);
 }
 
 Signal parse_audio(const std::string& bytes, const std::string& name, const ReadOptions& opts) {
@@ -242,9 +312,10 @@ Signal parse_audio(const std::string& bytes, const std::string& name, const Read
   SF_INFO info{};
   SndfilePtr file(sf_open_virtual(&io, SFM_READ, &info, &mem));
   if (!file) {
-    throw Error(fmt::format("{}: not a readable audio file ({})", name, sf_strerror(nullptr)));
+    throw Error(fmt::format("{}: not a readable audio file ({})", printable(name),
+                            printable(sf_strerror(nullptr))));
   }
-  return read_opened(file.get(), info, name, opts);
+  return read_opened(file.get(), info, name, bytes.size(), opts);
 }
 
 }  // namespace sift::io

@@ -6,21 +6,27 @@
 //   - no header, several columns: the first is time unless --fs is given.
 // Delimiter: comma, semicolon or tab, whichever the first line uses most (with ';' a decimal
 // comma is accepted). Lines whose first non-blank character is '#' are comments, blank lines
-// are skipped. The time column must be strictly increasing and uniform: every step within
-// 1e-6 relative of the mean step; the first row that breaks this is named.
+// are skipped. The time column must be strictly increasing and uniform, as check_time_axis
+// (time_axis.hpp, shared with the NPY reader) says; the first row that breaks this is named.
+#include <fcntl.h>
 #include <fmt/core.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstring>
 #include <string_view>
 
 #include "sift/io/error.hpp"
+#include "sift/io/limits.hpp"
 #include "sift/io/paths.hpp"
+#include "sift/io/quote.hpp"
 #include "sift/io/signal.hpp"
+#include "sift/io/time_axis.hpp"
 
 namespace sift::io {
 namespace {
@@ -105,6 +111,7 @@ struct CsvGrid {
 };
 
 CsvGrid parse_grid(const std::string& text, const std::string& name) {
+  const std::string where = printable(name);
   std::vector<std::string_view> cells;
   std::vector<std::string> header;
   std::vector<std::vector<double>> columns;
@@ -138,30 +145,32 @@ CsvGrid parse_grid(const std::string& text, const std::string& name) {
       columns.assign(width, {});
       if (!numeric) {
         has_header = true;
-        for (auto c : cells) header.push_back(unquote(c));
+        // Names are kept printable (io::printable): they reach messages, tables and plots.
+        for (auto c : cells) header.push_back(printable(unquote(c)));
         continue;
       }
     } else {
       split(content, delim, cells);
     }
     if (cells.size() != width) {
-      throw Error(
-          fmt::format("{}: line {} has {} cells, expected {}", name, line_no, cells.size(), width));
+      throw Error(fmt::format("{}: line {} has {} cells, expected {}", where, line_no, cells.size(),
+                              width));
     }
     for (std::size_t c = 0; c < width; ++c) {
       double v = 0.0;
       if (!parse_number(cells[c], decimal_comma, v)) {
-        const std::string col =
-            header.empty() ? fmt::format("{}", c + 1) : fmt::format("{} ('{}')", c + 1, header[c]);
-        throw Error(fmt::format("{}: line {}, column {}: '{}' is not a number", name, line_no, col,
-                                std::string(cells[c])));
+        const std::string col = header.empty()
+                                    ? fmt::format("{}", c + 1)
+                                    : fmt::format("{} ({})", c + 1, io::quoted(header[c]));
+        throw Error(fmt::format("{}: line {}, column {}: {} is not a number", where, line_no, col,
+                                io::quoted(cells[c])));
       }
       columns[c].push_back(v);
     }
     row_line.push_back(line_no);
   }
-  if (delim == 0) throw Error(fmt::format("{}: no data (only comments or blank lines)", name));
-  if (row_line.empty()) throw Error(fmt::format("{}: header but no data rows", name));
+  if (delim == 0) throw Error(fmt::format("{}: no data (only comments or blank lines)", where));
+  if (row_line.empty()) throw Error(fmt::format("{}: header but no data rows", where));
   if (header.empty()) {
     for (std::size_t c = 0; c < width; ++c) header.push_back(fmt::format("col{}", c + 1));
   }
@@ -199,39 +208,16 @@ Signal parse_csv(const std::string& text, const std::string& name, const ReadOpt
   s.path = name;
   s.format = "CSV";
   if (time_col) {
-    const auto& t = columns[*time_col];
-    if (t.size() < 2) {
-      throw Error(
-          fmt::format("{}: one row only: a time column needs two rows to give a "
-                      "sample rate",
-                      name));
-    }
-    const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
-    if (!(dt > 0.0) || !std::isfinite(dt)) {
-      throw Error(fmt::format("{}: time column '{}' does not increase", name, header[*time_col]));
-    }
-    for (std::size_t i = 1; i < t.size(); ++i) {
-      const double step = t[i] - t[i - 1];
-      if (!(std::abs(step - dt) <= 1e-6 * dt)) {
-        throw Error(fmt::format(
-            "{}: line {}: time step {:.9g} s differs from the mean step {:.9g} s by more than "
-            "1e-6 relative; the samples must be uniformly spaced (resample first)",
-            name, row_line[i], step, dt));
-      }
-    }
-    const double fs = 1.0 / dt;
-    if (opts.sample_rate && std::abs(*opts.sample_rate - fs) > 1e-6 * fs) {
-      throw Error(
-          fmt::format("{}: --fs {} Hz disagrees with the time column's {:.9g} Hz; drop --fs", name,
-                      *opts.sample_rate, fs));
-    }
-    s.sample_rate = fs;
-    s.start_time = t.front();
+    const TimeAxis axis = check_time_axis(
+        columns[*time_col], name, header[*time_col],
+        [&](std::size_t i) { return fmt::format("line {}", row_line[i]); }, opts.sample_rate);
+    s.sample_rate = axis.sample_rate;
+    s.start_time = axis.start;
   } else {
     if (!opts.sample_rate) {
       throw Error(fmt::format(
           "{}: no time column; give the sample rate with --fs HZ (or add a 'time_s' column)",
-          name));
+          printable(name)));
     }
     s.sample_rate = *opts.sample_rate;
   }
@@ -241,22 +227,67 @@ Signal parse_csv(const std::string& text, const std::string& name, const ReadOpt
     s.channels.push_back(std::move(columns[c]));
   }
   if (s.channels.empty()) {
-    throw Error(fmt::format("{}: only a time column, no values", name));
+    throw Error(fmt::format("{}: only a time column, no values", printable(name)));
   }
   return s;
 }
 
 std::string read_text_file(const std::string& path) {
-  check_readable(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("{}: cannot open", path));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  const std::uint64_t size = check_readable(path);
+  const std::string where = printable(path);
+  check_memory(static_cast<double>(size), where, "the whole file is read into memory");
+  // Read at most the size stat() gave: a file that grows while it is read (a log being
+  // written) is read as it was.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) throw Error(fmt::format("{}: cannot open: {}", where, std::strerror(errno)));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {  // replaced since check_readable
+    ::close(fd);
+    throw Error(fmt::format("{}: is not a regular file; sift reads regular files", where));
+  }
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  std::size_t got = 0;
+  while (got < bytes.size()) {
+    const ::ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      throw Error(fmt::format("{}: read failed: {}", where, std::strerror(err)));
+    }
+    if (n == 0) break;  // shrank while being read
+    got += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  bytes.resize(got);
+  if (bytes.empty()) throw Error(fmt::format("{}: file is empty", where));
+  return bytes;
 }
 
+namespace {
+
+/// The decoded grid of a CSV text holds at most one double per cell, and a cell ends at a
+/// delimiter or a line end: bytes + 8 per such byte bounds what parsing allocates.
+void check_csv_memory(const std::string& text, const std::string& path) {
+  const auto ends = std::count_if(text.begin(), text.end(), [](char c) {
+    return c == ',' || c == ';' || c == '\t' || c == '\n';
+  });
+  check_memory(static_cast<double>(text.size()) + 8.0 * (static_cast<double>(ends) + 1.0),
+               printable(path), "its cells are decoded as 8-byte numbers");
+}
+
+}  // namespace
+
 Signal read_csv(const std::string& path, const ReadOptions& opts) {
-  return parse_csv(read_text_file(path), path, opts);
+  const std::string text = read_text_file(path);
+  check_csv_memory(text, path);
+  return parse_csv(text, path, opts);
+}
+
+Table read_csv_table(const std::string& path) {
+  const std::string text = read_text_file(path);
+  check_csv_memory(text, path);
+  return parse_csv_table(text, path);
 }
 
 }  // namespace sift::io

@@ -11,6 +11,8 @@
 #include <string_view>
 
 #include "sift/io/error.hpp"
+#include "sift/io/limits.hpp"
+#include "sift/io/quote.hpp"
 
 namespace sift::io {
 namespace {
@@ -51,7 +53,7 @@ std::string npy_header(std::size_t rows, std::size_t cols, bool fortran_order,
 
 NpyArray parse_npy(const std::string& bytes, const std::string& name) {
   auto fail = [&](const std::string& why) {
-    return Error(fmt::format("{}: not a usable NPY file: {}", name, why));
+    return Error(fmt::format("{}: not a usable NPY file: {}", printable(name), why));
   };
   if (bytes.size() < kMagicLen + 4 || bytes.compare(0, kMagicLen, kMagic, kMagicLen) != 0) {
     throw fail("missing the \\x93NUMPY magic");
@@ -90,7 +92,7 @@ NpyArray parse_npy(const std::string& bytes, const std::string& name) {
   descr = descr.substr(1, descr.find('\'', 1) == std::string_view::npos ? std::string_view::npos
                                                                         : descr.find('\'', 1) - 1);
   if (descr.size() < 3 || descr.size() > 4) {
-    throw fail(fmt::format("dtype '{}' is not supported", descr));
+    throw fail(fmt::format("dtype {} is not supported", io::quoted(descr)));
   }
   const char endian = descr[0];
   const char kind = descr[1];
@@ -98,16 +100,16 @@ NpyArray parse_npy(const std::string& bytes, const std::string& name) {
   {
     const auto [ptr, ec] = std::from_chars(descr.data() + 2, descr.data() + descr.size(), width);
     if (ec != std::errc() || ptr != descr.data() + descr.size()) {
-      throw fail(fmt::format("dtype '{}' is not supported", descr));
+      throw fail(fmt::format("dtype {} is not supported", io::quoted(descr)));
     }
   }
   if (endian == '>' && width > 1) throw fail("big-endian data is not supported");
   if (endian != '<' && endian != '|' && endian != '=' && endian != '>') {
-    throw fail(fmt::format("dtype '{}' is not supported", descr));
+    throw fail(fmt::format("dtype {} is not supported", io::quoted(descr)));
   }
   const bool supported = (kind == 'f' && (width == 4 || width == 8)) ||
                          (kind == 'i' && (width == 2 || width == 4 || width == 8));
-  if (!supported) throw fail(fmt::format("dtype '{}' is not supported", descr));
+  if (!supported) throw fail(fmt::format("dtype {} is not supported", io::quoted(descr)));
   NpyArray a;
   const std::string_view order = value_of("fortran_order");
   if (order.substr(0, 4) == "True") {
@@ -133,7 +135,8 @@ NpyArray parse_npy(const std::string& bytes, const std::string& name) {
       const char* b = tok.data() + first;
       const char* e = tok.data() + last + 1;
       const auto [ptr, ec] = std::from_chars(b, e, d);
-      if (ec != std::errc() || ptr != e) throw fail(fmt::format("bad shape '({})'", dims));
+      if (ec != std::errc() || ptr != e)
+        throw fail(fmt::format("bad shape {}", io::quoted("(" + dims + ")")));
       // Every dimension, and their product in bytes, must stay far below size_t's range.
       if (d > (std::size_t{1} << 40) || (count != 0 && d > (std::size_t{1} << 40) / count)) {
         throw fail("shape too large");
@@ -152,6 +155,9 @@ NpyArray parse_npy(const std::string& bytes, const std::string& name) {
     throw fail(fmt::format("truncated: shape needs {} bytes of data, {} present", count * w,
                            bytes.size() - offset));
   }
+  // The image, the decoded array and the caller's one copy of it (channels or columns).
+  check_memory(static_cast<double>(bytes.size()) + 16.0 * static_cast<double>(count),
+               printable(name), "the array is decoded as 8-byte numbers");
   a.data.resize(count);
   const char* p = bytes.data() + offset;
   for (std::size_t i = 0; i < count; ++i, p += w) {

@@ -2,65 +2,125 @@
 #include "sift/io/signal.hpp"
 
 #include <fmt/core.h>
+#include <sys/stat.h>
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "sift/io/error.hpp"
+#include "sift/io/json.hpp"
 #include "sift/io/npy.hpp"
 #include "sift/io/paths.hpp"
+#include "sift/io/quote.hpp"
+#include "sift/io/time_axis.hpp"
 
 namespace sift::io {
-namespace {}  // namespace
+namespace {
+
+/// The side file `<npy>.json` when there is one (nullopt when nothing of that name exists).
+/// One that exists must be a readable regular file holding a JSON object.
+std::optional<nlohmann::json> read_side_file(const std::string& npy) {
+  const std::string side = npy + ".json";
+  struct stat st {};
+  if (::stat(side.c_str(), &st) != 0 && errno == ENOENT) return std::nullopt;
+  nlohmann::json j = read_json_file(side);  // a FIFO, folder, ... is refused here
+  if (!j.is_object()) {
+    throw Error(fmt::format(
+        "{}: expected a JSON object (the side file sift writes beside an NPY), got {}; fix or "
+        "remove it",
+        printable(side), json_type_name(j)));
+  }
+  return j;
+}
+
+/// The column names of a side file, printable; empty when it names none. Wrong types are
+/// errors, naming the side file.
+std::vector<std::string> side_columns(const nlohmann::json& j, const std::string& npy) {
+  std::vector<std::string> names;
+  const auto it = j.find("columns");
+  if (it == j.end()) return names;
+  const auto* columns = it->get_ptr<const nlohmann::json::array_t*>();
+  if (columns == nullptr) {
+    throw Error(fmt::format("{}.json: columns: expected an array of strings, got {}",
+                            printable(npy), json_type_name(*it)));
+  }
+  for (std::size_t i = 0; i < columns->size(); ++i) {
+    const auto* name = (*columns)[i].get_ptr<const std::string*>();
+    if (name == nullptr) {
+      throw Error(fmt::format("{}.json: columns[{}]: expected a string, got {}", printable(npy), i,
+                              json_type_name((*columns)[i])));
+    }
+    names.push_back(printable(*name));
+  }
+  return names;
+}
+
+}  // namespace
 
 Signal read_npy(const std::string& path, const ReadOptions& opts) {
-  check_readable(path);
+  const std::string where = printable(path);
   const NpyArray a = parse_npy(read_text_file(path), path);
   Signal s;
   s.path = path;
   s.format = "NPY";
   const std::size_t rows = a.shape[0];
   const std::size_t cols = a.shape.size() == 2 ? a.shape[1] : 1;
-  if (rows == 0 || cols == 0) throw Error(fmt::format("{}: array is empty", path));
+  if (rows == 0 || cols == 0) throw Error(fmt::format("{}: array is empty", where));
   // A side file written by `sift` (<path>.json) may name the columns and give the rate.
   std::vector<std::string> names;
   std::optional<double> side_rate;
-  const std::string side = path + ".json";
-  if (std::ifstream in(side); in) {
-    try {
-      const auto j = nlohmann::json::parse(in);
-      if (j.contains("columns") && j["columns"].is_array()) {
-        names = j["columns"].get<std::vector<std::string>>();
+  if (const auto j = read_side_file(path)) {
+    names = side_columns(*j, path);
+    if (const auto it = j->find("sample_rate"); it != j->end()) {
+      const double v = it->is_number() ? it->get<double>() : 0.0;
+      if (!(v > 0.0) || !std::isfinite(v)) {
+        throw Error(
+            fmt::format("{}.json: sample_rate: expected a positive number of Hz, got {}", where,
+                        it->is_number() ? fmt::format("{}", v) : std::string(json_type_name(*it))));
       }
-      if (j.contains("sample_rate") && j["sample_rate"].is_number()) {
-        side_rate = j["sample_rate"].get<double>();
-      }
-    } catch (const nlohmann::json::exception& e) {
-      throw Error(fmt::format("{}: side file is not valid JSON: {}", side, e.what()));
+      side_rate = v;
     }
   }
+  if (names.size() != cols) names.clear();
   std::size_t first = 0;
-  if (names.size() == cols && !names.empty() && names.front() == "time_s") first = 1;
-  if (opts.sample_rate) {
-    s.sample_rate = *opts.sample_rate;
+  if (!names.empty() && names.front() == "time_s") first = 1;
+  if (first == 1) {
+    // A time column: the same uniformity and --fs rules as a CSV's.
+    std::vector<double> t(rows);
+    for (std::size_t r = 0; r < rows; ++r) t[r] = a.at(r, 0);
+    const TimeAxis axis = check_time_axis(
+        t, path, "time_s", [](std::size_t i) { return fmt::format("row {}", i); },
+        opts.sample_rate);
+    if (side_rate && !(std::abs(1.0 / *side_rate - axis.step) <= axis.rate_tolerance)) {
+      throw Error(fmt::format(
+          "{}: the side file's sample_rate {} Hz disagrees with the time_s column's {:.9g} Hz; "
+          "fix or remove {}.json",
+          where, *side_rate, axis.sample_rate, where));
+    }
+    s.sample_rate = axis.sample_rate;
+    s.start_time = axis.start;
   } else if (side_rate) {
+    if (opts.sample_rate && std::abs(*opts.sample_rate - *side_rate) > 1e-9 * *side_rate) {
+      throw Error(
+          fmt::format("{}: --fs {} Hz disagrees with the file's {} Hz (side file {}.json); "
+                      "drop --fs",
+                      where, *opts.sample_rate, *side_rate, where));
+    }
     s.sample_rate = *side_rate;
-  } else if (first == 1 && rows >= 2) {
-    s.sample_rate = 1.0 / (a.at(1, 0) - a.at(0, 0));
+  } else if (opts.sample_rate) {
+    s.sample_rate = *opts.sample_rate;
   } else {
-    throw Error(fmt::format("{}: NPY carries no sample rate; give it with --fs HZ", path));
+    throw Error(fmt::format("{}: NPY carries no sample rate; give it with --fs HZ", where));
   }
   for (std::size_t c = first; c < cols; ++c) {
     std::vector<double> col(rows);
     for (std::size_t r = 0; r < rows; ++r) col[r] = a.at(r, c);
     s.channels.push_back(std::move(col));
-    s.channel_names.push_back(names.size() == cols ? names[c] : fmt::format("col{}", c + 1));
+    s.channel_names.push_back(names.empty() ? fmt::format("col{}", c + 1) : names[c]);
   }
-  if (first == 1) s.start_time = a.at(0, 0);
-  if (s.channels.empty()) throw Error(fmt::format("{}: only a time column", path));
+  if (s.channels.empty()) throw Error(fmt::format("{}: only a time column", where));
   return s;
 }
 
@@ -71,14 +131,8 @@ Table read_table(const std::string& path) {
     const std::size_t rows = a.shape[0];
     const std::size_t cols = a.shape.size() == 2 ? a.shape[1] : 1;
     std::vector<std::string> names;
-    if (std::ifstream in(path + ".json"); in) {
-      const auto j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-      if (j.is_object() && j.contains("columns") && j["columns"].is_array() &&
-          j["columns"].size() == cols) {
-        for (const auto& n : j["columns"])
-          names.push_back(n.is_string() ? n.get<std::string>() : "");
-      }
-    }
+    if (const auto j = read_side_file(path)) names = side_columns(*j, path);
+    if (names.size() != cols) names.clear();
     Table t;
     for (std::size_t c = 0; c < cols; ++c) {
       t.names.push_back(names.empty() ? fmt::format("col{}", c + 1) : names[c]);
@@ -88,15 +142,16 @@ Table read_table(const std::string& path) {
     }
     return t;
   }
-  return parse_csv_table(read_text_file(path), path);
+  return read_csv_table(path);
 }
 
 Signal read_signal(const std::string& path, const ReadOptions& opts) {
+  const std::string where = printable(path);
   if (opts.sample_rate && !(*opts.sample_rate > 0.0 && std::isfinite(*opts.sample_rate))) {
     throw Error(
         fmt::format("{}: --fs {} is not a sample rate; it must be a positive "
                     "number of Hz",
-                    path, *opts.sample_rate));
+                    where, *opts.sample_rate));
   }
   const std::string ext = extension_of(path);
   Signal s;
@@ -108,9 +163,10 @@ Signal read_signal(const std::string& path, const ReadOptions& opts) {
     s = read_audio(path, opts);
   }
   if (!(s.sample_rate > 0.0) || !std::isfinite(s.sample_rate)) {
-    throw Error(fmt::format("{}: sample rate {} Hz is not positive", path, s.sample_rate));
+    throw Error(fmt::format("{}: sample rate {} Hz is not positive", where, s.sample_rate));
   }
   if (!opts.allow_nonfinite) check_finite(s);
+  check_magnitude(s);
   return s;
 }
 
@@ -133,22 +189,45 @@ void check_finite(const Signal& s) {
     throw Error(fmt::format(
         "{}: {} NaN/Inf sample{} (first: channel {}, sample {}); clean the data or pass "
         "--allow-nonfinite",
-        s.path, bad, bad == 1 ? "" : "s", first_channel, first_index));
+        printable(s.path), bad, bad == 1 ? "" : "s", printable(first_channel), first_index));
   }
 }
 
+void check_magnitude(const Signal& s) {
+  double peak = 0.0;
+  std::size_t first_index = 0;
+  std::size_t first_channel = s.channels.size();
+  for (std::size_t c = 0; c < s.channels.size(); ++c) {
+    for (std::size_t i = 0; i < s.channels[c].size(); ++i) {
+      const double m = std::abs(s.channels[c][i]);
+      if (!std::isfinite(m) || m <= kMaxSampleMagnitude) continue;  // NaN/Inf: check_finite
+      if (first_channel == s.channels.size()) {
+        first_channel = c;
+        first_index = i;
+      }
+      peak = std::max(peak, m);
+    }
+  }
+  if (first_channel == s.channels.size()) return;
+  throw Error(fmt::format(
+      "{}: samples reach {:.3g} (first at sample {}, channel {}); Sift accepts |x| <= {:g} so "
+      "that energies (squares, sums of squares) stay finite; rescale the data",
+      printable(s.path), peak, first_index, printable(s.channel_names[first_channel]),
+      kMaxSampleMagnitude));
+}
+
 Channel select_channel(const Signal& s, const std::string& which) {
+  const std::string where = printable(s.path);
   std::size_t index = 0;
   if (!which.empty()) {
     std::size_t k = 0;
     const auto [ptr, ec] = std::from_chars(which.data(), which.data() + which.size(), k);
     if (ec == std::errc() && ptr == which.data() + which.size()) {
       if (k < 1 || k > s.channels.size()) {
-        throw Error(
-            fmt::format("{}: --channel {} out of range: the file has {} channel{} "
-                        "(1..{})",
-                        s.path, which, s.channels.size(), s.channels.size() == 1 ? "" : "s",
-                        s.channels.size()));
+        throw Error(fmt::format(
+            "{}: --channel {} out of range: the file has {} channel{} "
+            "(1..{})",
+            where, which, s.channels.size(), s.channels.size() == 1 ? "" : "s", s.channels.size()));
       }
       index = k - 1;
     } else {
@@ -156,11 +235,14 @@ Channel select_channel(const Signal& s, const std::string& which) {
       index = s.channels.size();
       for (std::size_t c = 0; c < s.channel_names.size(); ++c) {
         if (s.channel_names[c] == which) index = c;
-        names += (c ? ", " : "") + s.channel_names[c];
+        if (c < 20) names += (c ? ", " : "") + printable(s.channel_names[c]);
+      }
+      if (s.channel_names.size() > 20) {
+        names += fmt::format(", ... ({} in all)", s.channel_names.size());
       }
       if (index == s.channels.size()) {
-        throw Error(
-            fmt::format("{}: no channel named '{}'; the channels are: {}", s.path, which, names));
+        throw Error(fmt::format("{}: no channel named {}; the channels are: {}", where,
+                                io::quoted(which), names));
       }
     }
   }

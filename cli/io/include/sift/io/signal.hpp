@@ -53,7 +53,10 @@ struct ReadOptions {
 /// with the column names of its side file.
 [[nodiscard]] Table read_table(const std::string& path);
 [[nodiscard]] Table parse_csv_table(const std::string& text, const std::string& name);
-/// The whole file as bytes; Error when it is missing, a folder, unreadable or empty.
+/// read_text_file + parse_csv_table, with the CSV reader's memory estimate.
+[[nodiscard]] Table read_csv_table(const std::string& path);
+/// The whole file as bytes; Error when it is missing, not a regular file (a folder, a device,
+/// a FIFO, a socket), unreadable, empty or larger than io::memory_limit().
 [[nodiscard]] std::string read_text_file(const std::string& path);
 
 /// A 1-D or 2-D `<f8` NPY array: 1-D is one channel, 2-D is samples x channels.
@@ -74,5 +77,16 @@ struct Channel {
 
 /// Throws Error if any sample is NaN or Inf, giving their count and the first index.
 void check_finite(const Signal& s);
+
+/// The largest sample magnitude Sift accepts: squares (1e200) and sums of squares of any
+/// realistic length stay far from the double range (1.8e308), so energies, RMS, spectra and
+/// the EMD's envelopes cannot overflow to Inf/NaN.
+inline constexpr double kMaxSampleMagnitude = 1e100;
+
+/// Throws Error if any finite sample has |x| > kMaxSampleMagnitude: "PATH: samples reach
+/// 1e+300 (first at sample N, channel K); Sift accepts |x| <= 1e+100 ...; rescale the data".
+/// NaN and Inf are left to check_finite. read_signal applies it to every read, with or without
+/// --allow-nonfinite.
+void check_magnitude(const Signal& s);
 
 }  // namespace sift::io
