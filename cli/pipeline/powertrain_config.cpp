@@ -5,14 +5,13 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "pipeline/errors.hpp"
-#include "sift/io/paths.hpp"
+#include "sift/io/json.hpp"
+#include "sift/io/quote.hpp"
 
 namespace sift::cli {
 
@@ -24,14 +23,22 @@ namespace dual_clutch = sim::dual_clutch;
 /// Allowed range of a number.
 enum class Range { positive, non_negative, finite, unit_interval, slope };
 
-const char* type_name(const json& j) {
-  if (j.is_boolean()) return "a boolean";
-  if (j.is_number()) return "a number";
-  if (j.is_string()) return "a string";
-  if (j.is_array()) return "an array";
-  if (j.is_object()) return "an object";
-  return "null";
-}
+const char* type_name(const json& j) { return io::json_type_name(j); }
+
+/// A plausible range of a physical parameter, several decades around the paper's Table 1
+/// values, so that a typo (1e-300, 4e20) is an error here and not a garbage modes table.
+struct Plausible {
+  double lo, hi;
+  const char* unit;
+};
+// Table 1: J 0.0075..100 kg m^2 (clutch hubs 0.005, absorber 0.08).
+constexpr Plausible kInertia{1e-6, 1e5, "kg m^2"};
+// Table 1: K 2e3..1e5 N m/rad.
+constexpr Plausible kStiffness{1.0, 1e9, "N m/rad"};
+// Table 1: C 20, 50 N m s/rad (absorber 1.23); 0 is allowed (no damping).
+constexpr Plausible kDamping{0.0, 1e6, "N m s/rad"};
+// Table 2: ratios 0.76..4.12.
+constexpr Plausible kRatio{1e-2, 1e2, ""};
 
 /// Walks one document, remembering the file name for the messages.
 class Reader {
@@ -39,7 +46,7 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(const std::string& path, const std::string& problem) const {
-    throw InputError(fmt::format("{}: {}: {}", file_, path, problem));
+    throw InputError(fmt::format("{}: {}: {}", io::printable(file_), io::printable(path), problem));
   }
 
   /// Checks that j is an object whose keys are all in `allowed` ("_comment" always is).
@@ -54,7 +61,8 @@ class Reader {
       if (!known) {
         std::string list;
         for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(join(path, key), fmt::format("unknown key (expected one of: {})", list));
+        fail(join(path, key.size() > 80 ? key.substr(0, 80) + "..." : key),
+             fmt::format("unknown key (expected one of: {})", list));
       }
     }
   }
@@ -62,7 +70,7 @@ class Reader {
   [[nodiscard]] double number(const json& j, const std::string& path, Range r) const {
     if (!j.is_number()) fail(path, fmt::format("expected a number, got {}", type_name(j)));
     const double v = j.get<double>();
-    if (!std::isfinite(v)) fail(path, "must be finite");
+    if (!std::isfinite(v)) fail(path, "must be finite");  // (the parser refuses 1e999 already)
     switch (r) {
       case Range::positive:
         if (!(v > 0.0)) fail(path, fmt::format("must be > 0, got {}", v));
@@ -91,6 +99,25 @@ class Reader {
     if (it != obj.end()) out = number(*it, join(path, key), r);
   }
 
+  /// A physical parameter: a finite number within `range` (both ends included).
+  [[nodiscard]] double physical(const json& j, const std::string& path,
+                                const Plausible& range) const {
+    const double v = number(j, path, Range::finite);
+    if (!(v >= range.lo && v <= range.hi)) {
+      throw InputError(
+          fmt::format("{}: {} = {:g}{}{} is outside {}..{:.0e}{}", io::printable(file_),
+                      io::printable(path), v, *range.unit ? " " : "", range.unit,
+                      range.lo == 0.0 ? std::string("0") : fmt::format("{:.0e}", range.lo),
+                      range.hi, *range.unit ? fmt::format(" {}", range.unit) : std::string()));
+    }
+    return v;
+  }
+  void field(const json& obj, const std::string& path, const char* key, double& out,
+             const Plausible& range) const {
+    const auto it = obj.find(key);
+    if (it != obj.end()) out = physical(*it, join(path, key), range);
+  }
+
   void field(const json& obj, const std::string& path, const char* key, int& out,
              int minimum) const {
     const auto it = obj.find(key);
@@ -100,8 +127,14 @@ class Reader {
       fail(p, fmt::format("expected an integer, got {}",
                           it->is_number() ? "a fraction" : type_name(*it)));
     }
+    constexpr long long kMax = 1000000;
+    if (it->is_number_unsigned() && it->get<unsigned long long>() > kMax) {
+      fail(p,
+           fmt::format("must be in {}..{}, got {}", minimum, kMax, it->get<unsigned long long>()));
+    }
     const auto v = it->get<long long>();
-    if (v < minimum || v > 1000000) fail(p, fmt::format("must be >= {}, got {}", minimum, v));
+    if (v < minimum || v > kMax)
+      fail(p, fmt::format("must be in {}..{}, got {}", minimum, kMax, v));
     out = static_cast<int>(v);
   }
 
@@ -111,7 +144,14 @@ class Reader {
     if (!it->is_string()) {
       fail(join(path, key), fmt::format("expected a string, got {}", type_name(*it)));
     }
-    out = it->get<std::string>();
+    const auto& v = it->get_ref<const std::string&>();
+    // Names reach messages and outputs: refuse control characters (a "\u001b" escape decodes
+    // to a raw ESC) rather than carry them.
+    if (io::printable(v) != v) {
+      fail(join(path, key),
+           fmt::format("{} holds control characters; use plain text", io::quoted(v)));
+    }
+    out = v;
   }
 
   [[nodiscard]] const json* array(const json& obj, const std::string& path, const char* key) const {
@@ -160,7 +200,8 @@ void read_engine(const Reader& rd, const json& j, sim::EngineTorque& e) {
   } else if (phase == "paper_literal" || phase == "paper-literal") {
     e.phase = sim::ExcitationPhase::paper_literal;
   } else if (!phase.empty()) {
-    rd.fail(path + ".excitation", fmt::format("'{}' is not physical or paper_literal", phase));
+    rd.fail(path + ".excitation",
+            fmt::format("{} is not physical or paper_literal", io::quoted(phase)));
   }
 }
 
@@ -170,8 +211,8 @@ void read_absorber(const Reader& rd, const json& j, sim::Absorber& a) {
   rd.field(j, path, "name", a.name);
   if (a.name.empty()) rd.fail(path + ".name", "must not be empty");
   rd.field(j, path, "node", a.node);
-  rd.field(j, path, "inertia", a.inertia, Range::positive);
-  rd.field(j, path, "damping", a.damping, Range::non_negative);
+  rd.field(j, path, "inertia", a.inertia, kInertia);
+  rd.field(j, path, "damping", a.damping, kDamping);
   const auto it = j.find("tuning");
   if (it == j.end()) return;
   const std::string tp = path + ".tuning";
@@ -188,7 +229,8 @@ void read_absorber(const Reader& rd, const json& j, sim::Absorber& a) {
   } else if (scheme == "table") {
     t.scheme = sim::TuningScheme::table;
   } else if (!scheme.empty()) {
-    rd.fail(tp + ".scheme", fmt::format("'{}' is not fixed, follow, modified or table", scheme));
+    rd.fail(tp + ".scheme",
+            fmt::format("{} is not fixed, follow, modified or table", io::quoted(scheme)));
   }
   rd.field(*it, tp, "frequency", t.frequency, Range::positive);
   rd.field(*it, tp, "order", t.order, Range::positive);
@@ -207,9 +249,11 @@ void read_absorber(const Reader& rd, const json& j, sim::Absorber& a) {
   try {
     t.validate();
   } catch (const std::invalid_argument& e) {
-    rd.fail(tp, e.what());
+    rd.fail(tp, io::printable(e.what()));
   }
 }
+
+dual_clutch::Parameters from_document(const json& doc, const std::string& name);
 
 }  // namespace
 
@@ -222,12 +266,16 @@ std::string powertrain_source(const std::string& config) {
 }
 
 dual_clutch::Parameters parse_powertrain_config(const std::string& text, const std::string& name) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(fmt::format("{}: not valid JSON: {}", name, e.what()));
-  }
+  return from_document(io::parse_json(text, name), name);
+}
+
+dual_clutch::Parameters read_powertrain_config(const std::string& path) {
+  return from_document(io::read_json_file(path), path);
+}
+
+namespace {
+
+dual_clutch::Parameters from_document(const json& doc, const std::string& name) {
   const Reader rd(name);
   dual_clutch::Parameters p;
   if (!doc.is_object()) rd.fail("(top level)", "expected an object");
@@ -239,18 +287,18 @@ dual_clutch::Parameters parse_powertrain_config(const std::string& text, const s
     const std::pair<const char*, double*> fields[] = {
         {"J1", &p.J1},   {"J2", &p.J2},   {"J3A", &p.J3A}, {"J3B", &p.J3B}, {"J4", &p.J4},
         {"J5A", &p.J5A}, {"J5B", &p.J5B}, {"J5C", &p.J5C}, {"J6", &p.J6}};
-    for (const auto& [key, dst] : fields) rd.field(*it, "inertias", key, *dst, Range::positive);
+    for (const auto& [key, dst] : fields) rd.field(*it, "inertias", key, *dst, kInertia);
   }
   if (const auto it = doc.find("stiffnesses"); it != doc.end()) {
     rd.object(*it, "stiffnesses", {"K1", "K2", "K3", "K4", "K5"});
     const std::pair<const char*, double*> fields[] = {
         {"K1", &p.K1}, {"K2", &p.K2}, {"K3", &p.K3}, {"K4", &p.K4}, {"K5", &p.K5}};
-    for (const auto& [key, dst] : fields) rd.field(*it, "stiffnesses", key, *dst, Range::positive);
+    for (const auto& [key, dst] : fields) rd.field(*it, "stiffnesses", key, *dst, kStiffness);
   }
   if (const auto it = doc.find("dampings"); it != doc.end()) {
     rd.object(*it, "dampings", {"C1", "C2"});
-    rd.field(*it, "dampings", "C1", p.C1, Range::non_negative);
-    rd.field(*it, "dampings", "C2", p.C2, Range::non_negative);
+    rd.field(*it, "dampings", "C1", p.C1, kDamping);
+    rd.field(*it, "dampings", "C2", p.C2, kDamping);
   }
   if (const json* gears = rd.array(doc, "", "gears")) {
     if (gears->empty()) rd.fail("gears", "must list at least one gear");
@@ -263,9 +311,9 @@ dual_clutch::Parameters parse_powertrain_config(const std::string& text, const s
         if (!r.contains(key)) rd.fail(Reader::join(gp, key), "missing");
       }
       dual_clutch::GearRatios ratios;
-      rd.field(r, gp, "i1", ratios.i1, Range::positive);
-      rd.field(r, gp, "i2", ratios.i2, Range::positive);
-      rd.field(r, gp, "i3", ratios.i3, Range::positive);
+      rd.field(r, gp, "i1", ratios.i1, kRatio);
+      rd.field(r, gp, "i2", ratios.i2, kRatio);
+      rd.field(r, gp, "i3", ratios.i3, kRatio);
       p.gears.push_back(ratios);
     }
   }
@@ -295,7 +343,7 @@ dual_clutch::Parameters parse_powertrain_config(const std::string& text, const s
     rd.field(*it, path, "area", c.area, Range::positive);
     rd.field(*it, path, "mean_radius", c.mean_radius, Range::positive);
     rd.field(*it, path, "surfaces", c.surfaces, 1);
-    rd.field(*it, path, "hub_inertia", c.hub_inertia, Range::positive);
+    rd.field(*it, path, "hub_inertia", c.hub_inertia, kInertia);
     rd.field(*it, path, "pressure_full", c.pressure_full, Range::positive);
     rd.field(*it, path, "pressure_fill", c.pressure_fill, Range::non_negative);
     rd.field(*it, path, "torque_phase", c.torque_phase, Range::positive);
@@ -306,19 +354,12 @@ dual_clutch::Parameters parse_powertrain_config(const std::string& text, const s
   try {
     p.validate();  // anything the field checks above cannot see
   } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("{}: {}", name, e.what()));
+    throw InputError(fmt::format("{}: {}", io::printable(name), io::printable(e.what())));
   }
   return p;
 }
 
-dual_clutch::Parameters read_powertrain_config(const std::string& path) {
-  io::check_readable(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open", path));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_powertrain_config(ss.str(), path);
-}
+}  // namespace
 
 json powertrain_to_json(const dual_clutch::Parameters& p) {
   json gears = json::array();

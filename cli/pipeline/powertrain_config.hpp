@@ -5,11 +5,13 @@
 // parts of it.
 //
 // JSON layout (every key optional; a missing one keeps the Table 1-3 default; unknown keys are
-// errors; "_comment" is allowed in any object):
-//   inertias   {J1, J2, J3A, J3B, J4, J5A, J5B, J5C, J6}          kg·m², > 0
-//   stiffnesses {K1, K2, K3, K4, K5}                               N·m/rad, > 0
-//   dampings   {C1, C2}                                            N·m·s/rad, >= 0
-//   gears      [{i1, i2, i3}, ...]                                 > 0, replaces the whole list
+// errors; "_comment" is allowed in any object). Physical parameters must lie in a plausible
+// range, several decades around Table 1-2 (a typo like 1e-300 is refused, not solved):
+//   inertias   {J1, J2, J3A, J3B, J4, J5A, J5B, J5C, J6}          kg·m², 1e-6..1e5
+//   stiffnesses {K1, K2, K3, K4, K5}                               N·m/rad, 1..1e9
+//   dampings   {C1, C2}                                            N·m·s/rad, 0..1e6
+//   gears      [{i1, i2, i3}, ...]                                 0.01..100, replaces the list
+// (clutch.hub_inertia and absorber.inertia as inertias, absorber.damping as dampings).
 //   road_load  {rolling_coefficient, vehicle_mass, gravity, slope, drag_coefficient,
 //               air_density, frontal_area, rolling_radius}        (sim::RoadLoad)
 //   engine     {mean_torque, harmonics: [{order, amplitude}], excitation: physical|paper_literal}
@@ -31,8 +33,10 @@
 
 namespace sift::cli {
 
-/// Reads and checks a configuration file. Throws InputError "FILE: json.path: problem" for
-/// unreadable files, malformed JSON, unknown keys, wrong types and values out of range.
+/// Reads and checks a configuration file. Throws io::Error "FILE: line L, column C: problem"
+/// for malformed JSON (a number out of a double's range included) and InputError
+/// "FILE: json.path: problem" for unknown keys, wrong types and values out of range; nothing
+/// of nlohmann-json's own exception text, and every echoed byte printable (io::printable).
 [[nodiscard]] sim::dual_clutch::Parameters read_powertrain_config(const std::string& path);
 /// The same from text already in memory; `name` is used in the messages.
 [[nodiscard]] sim::dual_clutch::Parameters parse_powertrain_config(const std::string& text,
