@@ -10,6 +10,7 @@
 JOBS ?= $(shell nproc)
 CMAKE_ARGS ?=
 FUZZ_SECONDS ?= 60
+FUZZERS := csv audio npy config
 SIFT := build/release/bin/sift
 FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null | grep -v '^tests/include_check/bad_tree/')
 
@@ -73,9 +74,10 @@ format-check:
 
 fuzz: deps
 	cmake --preset fuzz $(CMAKE_ARGS)
-	cmake --build --preset fuzz -j $(JOBS) --target fuzz_csv fuzz_audio fuzz_npy
-	@# The three readers are fuzzed at once (FUZZ_SECONDS each, side by side on the cores).
-	@pids=""; for f in csv audio npy; do \
+	cmake --build --preset fuzz -j $(JOBS) --target $(addprefix fuzz_,$(FUZZERS))
+	@# The readers and the configuration reader are fuzzed at once (FUZZ_SECONDS each, side by
+	@# side on the cores: the stage takes FUZZ_SECONDS whatever their number).
+	@pids=""; for f in $(FUZZERS); do \
 	  work=build/fuzz/corpus-$$f; rm -rf $$work; mkdir -p $$work; \
 	  echo "fuzz: $$f for $(FUZZ_SECONDS) s"; \
 	  build/fuzz/tests/fuzz/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
@@ -83,7 +85,7 @@ fuzz: deps
 	    2> build/fuzz/fuzz_$$f.log & pids="$$pids $$!"; \
 	done; \
 	failed=0; for p in $$pids; do wait $$p || failed=1; done; \
-	for f in csv audio npy; do \
+	for f in $(FUZZERS); do \
 	  if grep -qE "ERROR: libFuzzer|ERROR: AddressSanitizer|runtime error|SUMMARY: " build/fuzz/fuzz_$$f.log; then \
 	    failed=1; tail -50 build/fuzz/fuzz_$$f.log; fi; \
 	  echo "fuzz $$f: $$(grep -E '^stat::number_of_executed_units' build/fuzz/fuzz_$$f.log)"; \

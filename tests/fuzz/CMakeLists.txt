@@ -1,5 +1,6 @@
 # libFuzzer targets for the readers (clang only: configure with the `fuzz` preset, which
-# instruments everything it builds; `make fuzz` builds only these targets and sift::io).
+# instruments everything it builds; `make fuzz` builds only these targets, sift::io and, for
+# fuzz_config, sift::sim).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SIFT_BUILD_FUZZERS needs clang++ (use: cmake --preset fuzz)")
 endif()
@@ -11,3 +12,10 @@ foreach(name csv audio npy)
   target_link_libraries(fuzz_${name} PRIVATE sift::io)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The powertrain configuration reader: its one source file from cli/pipeline (the rest of the
+# pipeline, with cairo and the analysis libraries, is not needed) on sift::io and sift::sim.
+add_executable(fuzz_config fuzz_config.cpp ${PROJECT_SOURCE_DIR}/cli/pipeline/powertrain_config.cpp)
+target_include_directories(fuzz_config PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+target_link_libraries(fuzz_config PRIVATE sift::io sift::sim fmt::fmt nlohmann_json::nlohmann_json)
+target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer)

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // libFuzzer target: libsndfile-based reading of arbitrary bytes must return a well-formed
-// Signal or throw sift::io::Error; never crash, leak or hang.
+// Signal or throw sift::io::Error (a one-line message without control bytes); never crash, leak or
+// hang.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
+#include "message_check.hpp"
 #include "sift/io/error.hpp"
 #include "sift/io/signal.hpp"
 
@@ -17,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& c : s.channels) {
       if (c.size() != s.frames()) std::abort();
     }
-  } catch (const sift::io::Error&) {
+  } catch (const sift::io::Error& e) {
+    sift::fuzz::check_message(e.what());
   }
   return 0;
 }

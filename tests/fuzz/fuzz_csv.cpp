@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // libFuzzer target: the CSV reader must either return a well-formed Signal or throw
-// sift::io::Error, for any bytes; never crash, leak or hang.
+// sift::io::Error (a one-line message without control bytes), for any bytes; never crash, leak or
+// hang.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
+#include "message_check.hpp"
 #include "sift/io/error.hpp"
 #include "sift/io/signal.hpp"
 
@@ -23,7 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       if (!(s.sample_rate > 0.0)) std::abort();
       (void)sift::io::select_channel(s, "1");
-    } catch (const sift::io::Error&) {
+    } catch (const sift::io::Error& e) {
+      sift::fuzz::check_message(e.what());
     }
   }
   return 0;
