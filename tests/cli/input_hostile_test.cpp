@@ -13,6 +13,7 @@
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -320,11 +321,23 @@ TEST(InputHostile, ThousandChannelWavReadsInLittleMemory) {
   const auto r = run_sift({"info", in});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("channels     1024"));
-  // The largest child's peak resident size (this test runs only the one child): the reader
-  // used to allocate a 512 MiB block buffer for this 8 KiB file.
+  // The peak resident size of one `sift info` of it, from wait4(): the reader used to
+  // allocate (and zero) a 512 MiB block buffer for this 8 KiB file. (200 MB leaves room for
+  // an AddressSanitizer build's own overhead.)
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, 1);
+    ::dup2(devnull, 2);
+    ::execl(SIFT_EXE, SIFT_EXE, "info", in.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
   rusage ru{};
-  ASSERT_EQ(::getrusage(RUSAGE_CHILDREN, &ru), 0);
-  EXPECT_LT(ru.ru_maxrss, 100L * 1024) << "peak RSS " << ru.ru_maxrss << " kB";
+  ASSERT_EQ(::wait4(pid, &status, 0, &ru), pid);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_LT(ru.ru_maxrss, 200L * 1024) << "peak RSS " << ru.ru_maxrss << " kB";
 }
 
 TEST(InputHostile, ReadersCheckTheMemoryLimitBeforeAllocating) {
