@@ -21,9 +21,9 @@ TEST(Printable, EscapesControlBytesAndKeepsUtf8) {
   EXPECT_EQ(printable(std::string("a\0b", 3)), "a\\x00b");  // a NUL no longer cuts the text
   EXPECT_EQ(printable("\x7f"), "\\x7f");
   EXPECT_EQ(printable("\xce\xbcm \xe2\x86\x92 \xf0\x9f\x94\x8a"),
-            "\xce\xbcm \xe2\x86\x92 \xf0\x9f\x94\x8a");  // µm → and a 4-byte emoji pass
-  EXPECT_EQ(printable("\xff\xc3"), "\\xff\\xc3");        // invalid and truncated sequences
-  EXPECT_EQ(printable("\xc0\xaf"), "\\xc0\\xaf");        // overlong '/'
+            "\xce\xbcm \xe2\x86\x92 \xf0\x9f\x94\x8a");     // µm → and a 4-byte emoji pass
+  EXPECT_EQ(printable("\xff\xc3"), "\\xff\\xc3");           // invalid and truncated sequences
+  EXPECT_EQ(printable("\xc0\xaf"), "\\xc0\\xaf");           // overlong '/'
   EXPECT_EQ(printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a UTF-16 surrogate
   // The output never holds a byte below 0x20: nothing a terminal interprets.
   std::string all;
