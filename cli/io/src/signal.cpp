@@ -15,6 +15,7 @@
 #include "sift/io/paths.hpp"
 #include "sift/io/quote.hpp"
 #include "sift/io/time_axis.hpp"
+#include "sift/io/transaction.hpp"
 
 namespace sift::io {
 namespace {
@@ -125,6 +126,7 @@ Signal read_npy(const std::string& path, const ReadOptions& opts) {
 }
 
 Table read_table(const std::string& path) {
+  note_input(path);  // no output of this run may replace it
   const std::string ext = extension_of(path);
   if (ext == ".npy") {
     const NpyArray a = parse_npy(read_text_file(path), path);
@@ -153,6 +155,7 @@ Signal read_signal(const std::string& path, const ReadOptions& opts) {
                     "number of Hz",
                     where, *opts.sample_rate));
   }
+  note_input(path);  // no output of this run may replace it
   const std::string ext = extension_of(path);
   Signal s;
   if (ext == ".csv" || ext == ".txt" || ext == ".tsv") {
