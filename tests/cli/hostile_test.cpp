@@ -1231,7 +1231,7 @@ void add_model_cases(std::vector<Case>& v) {
 
 void add_simulate_cases(std::vector<Case>& v) {
   const std::vector<std::string> quick = {"--duration", "0.2", "--fs", "1000"};
-  const auto steady = [&](std::vector<std::string> extra) {
+  const auto steady = [&](const std::vector<std::string>& extra) {
     return cat(cat({"simulate", "steady"}, quick), extra);
   };
   v.push_back(C(kReg, "simulate_ok_steady_csv", steady({"-o", "t.csv"}))
@@ -1426,13 +1426,13 @@ const std::vector<std::string>& raw_library_text() {
 void check_error_line(const Case& c, const std::string& err, std::vector<std::string>& bad) {
   const auto newlines = std::count(err.begin(), err.end(), '\n');
   if (err.empty()) {
-    bad.push_back("stderr is empty: no message");
+    bad.emplace_back("stderr is empty: no message");
     return;
   }
   if (newlines != 1 || err.back() != '\n') {
     bad.push_back("stderr holds " + std::to_string(newlines) + " lines, want exactly one");
   }
-  if (err.rfind("sift: ", 0) != 0) bad.push_back("the message does not start with 'sift: '");
+  if (err.rfind("sift: ", 0) != 0) bad.emplace_back("the message does not start with 'sift: '");
   for (std::size_t i = 0; i + 1 < err.size(); ++i) {
     const auto ch = static_cast<unsigned char>(err[i]);
     if ((ch < 0x20 && ch != '\n') || ch == 0x7f) {
@@ -1655,7 +1655,22 @@ TEST(HostileTable, CoversEveryCommand) {
     EXPECT_GT(per_command[cmd], 0) << "no case for sift " << cmd;
   }
   for (const auto& [name, why] : known_failing()) {
-    EXPECT_EQ(names.count(name), 1U) << "kKnownFailing names no case: " << name;
+    EXPECT_EQ(names.count(name), 1U) << "known_failing() names no case: " << name;
+  }
+  // Cases and known failures per command and per class, on stdout (ctest -V shows them).
+  std::map<std::string, std::pair<int, int>> command, klass;
+  for (const auto& c : cases) {
+    const int known = known_failing().count(c.name) != 0 ? 1 : 0;
+    const std::string cmd = c.name.rfind("shell_", 0) == 0 ? "(shell)" : c.args[0];
+    command[cmd].first++;
+    command[cmd].second += known;
+    klass[c.klass].first++;
+    klass[c.klass].second += known;
+  }
+  std::printf("%zu cases, %zu known to fail\n", cases.size(), known_failing().size());
+  for (const auto* table : {&command, &klass}) {
+    for (const auto& [key, n] : *table)
+      std::printf("  %-12s %3d cases, %3d known to fail\n", key.c_str(), n.first, n.second);
   }
 }
 
