@@ -211,6 +211,9 @@ const std::map<std::string, std::string>& known_failing() {
        "exit 2: sift: tone.csv: no channel named '\\x1b[2Jzz'; the channels are: x"},
       {"info_cell_with_escapes",
        "exit 2: sift: esc.csv: line 3, column 2 ('x'): '\\x1b]0;pwned\\x07' is not a number"},
+      {"info_header_with_escapes_table",
+       "exit 0; stdout prints the channel name's ESC [2J raw (not in the issue: stdout, not an "
+       "error message)"},
       {"info_name_with_escapes", "exit 2: sift: a\\x1b[31mred\\x0db.csv: no such file"},
       {"modes_config_key_with_escapes",
        "exit 2: sift: c.json: inertias.J\\x1b[31m1: unknown key (expected one of: J1, J2, J3A, "
@@ -654,6 +657,27 @@ void add_info_cases(std::vector<Case>& v) {
                   .given(file("r1.csv", "time_s,x\n0,1\n"))
                   .fails({"r1.csv"}));
   v.push_back(C(kReg, "info_nan_counted", {"info", "nan.csv"}));
+  v.push_back(C(kReg, "info_crlf_csv", {"info", "crlf.csv"})
+                  .given(file("crlf.csv", "time_s,x\r\n0,1\r\n0.001,2\r\n0.002,3\r\n0.003,1\r\n"))
+                  .check(stdout_has("1000 Hz")));
+  v.push_back(C(kReg, "info_csv_with_bom", {"info", "bom.csv"})
+                  .given(file("bom.csv", "\xef\xbb\xbftime_s,x\n0,1\n0.001,2\n0.002,3\n"))
+                  .check(stdout_has("1000 Hz")));
+  v.push_back(C(kReg, "info_semicolon_csv", {"info", "semi.csv"})
+                  .given(file("semi.csv", "time_s;x\n0;1\n0.001;2\n0.002;3\n"))
+                  .check(stdout_has("1000 Hz")));
+  v.push_back(C(kReg, "info_time_decreasing", {"info", "dec.csv"})
+                  .given(file("dec.csv", "time_s,x\n0.003,1\n0.002,2\n0.001,3\n0,1\n"))
+                  .fails({"dec.csv"}));
+  v.push_back(C(kReg, "info_time_repeated", {"info", "dup.csv"})
+                  .given(file("dup.csv", "time_s,x\n0,1\n0,2\n0,3\n"))
+                  .fails({"dup.csv"}));
+  v.push_back(C(kReg, "info_wav_rate_zero", {"info", "r0.wav"})
+                  .given(file("r0.wav", wav16(1, 0, 200, 200)))
+                  .fails({"r0.wav"}));
+  v.push_back(C(kReg, "info_wav_no_channels", {"info", "c0.wav"})
+                  .given(file("c0.wav", wav16(0, 8000, 200, 200)))
+                  .fails({"c0.wav"}));
   v.push_back(C(kReg, "info_fs_zero", {"info", "mono.csv", "--fs", "0"}).fails({"--fs"}));
   v.push_back(C(kReg, "info_fs_negative", {"info", "mono.npy", "--fs", "-8000"}).fails({"--fs"}));
   v.push_back(C(kReg, "info_fs_missing_npy", {"info", "mono.npy"}).fails({"mono.npy"}));
@@ -742,6 +766,8 @@ void add_info_cases(std::vector<Case>& v) {
                   .given(file("nul.csv", bytes_of("time_s,x\n0,1\n0.001,a\0b\n0.002,3\n")))
                   .fails({"nul.csv"}));
   v.push_back(C("d10", "info_header_with_escapes", {"info", "hdr.csv", "--json"})
+                  .given(file("hdr.csv", "time_s,\x1b[2Jx\n0,1\n0.001,2\n0.002,3\n")));
+  v.push_back(C("d10", "info_header_with_escapes_table", {"info", "hdr.csv"})
                   .given(file("hdr.csv", "time_s,\x1b[2Jx\n0,1\n0.001,2\n0.002,3\n")));
   v.push_back(C("d10", "emd_channel_with_escapes",
                 {"emd", "tone.csv", "--channel", "\x1b[2Jzz", "-o", "o.csv"})
