@@ -888,7 +888,7 @@ void add_stft_psd_peaks_cases(std::vector<Case>& v) {
                 {"stft", "tone.csv", "-o", "o.csv", "--png", repeat('p', 252) + ".png"})
                   .fails({"pppppppp"}));
   v.push_back(C("d2", "stft_wisdom_unwritable",
-                {"stft", "tone.csv", "-o", "o.csv", "--wisdom", repeat('w', 252)})
+                {"stft", "tone.csv", "-o", "o.csv", "--wisdom", repeat('w', 256)})
                   .fails({"wwwwwwww"}));
   v.push_back(C("d11", "stft_output_hard_link_to_input", {"stft", "tone.csv", "-o", "t2.csv"})
                   .given(hardlink("tone.csv", "t2.csv"))

@@ -148,6 +148,24 @@ TEST(AtomicFile, TakesTheLongestLegalName) {
   EXPECT_EQ(entries(d.path()), (std::set<std::string>{name}));
 }
 
+TEST(AtomicFile, RefusesANameLongerThanAFileSystemTakes) {
+  TempDir d;
+  try {
+    AtomicFile f(d / (std::string(252, 'n') + ".csv"));  // 256 bytes
+    ADD_FAILURE() << "a 256-byte name was accepted";
+  } catch (const sift::io::Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the file name is 256 bytes long"));
+  }
+}
+
+TEST(OutputTransaction, RefusesTwoOutputsUnderOneName) {
+  TempDir d;
+  OutputTransaction tx;
+  write_text(d / "o.csv", "first");
+  EXPECT_THROW(write_text(d / "o.csv", "second"), sift::io::Error);
+  // Outside a transaction the first has landed before the second starts: both may be written.
+}
+
 TEST(AtomicFile, WritesIntoCharacterDevicesAndFifosWithoutReplacingThem) {
   if (!fs::is_character_file("/dev/null")) GTEST_SKIP() << "no /dev/null here";
   write_text("/dev/null", "discarded");

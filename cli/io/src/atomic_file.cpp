@@ -51,6 +51,7 @@ struct Staged {
 struct Temporary {
   std::string path;
   bool folder = false;
+  std::string dest;  ///< the output it becomes
 };
 
 struct Registry {
@@ -135,6 +136,10 @@ Resolved resolve_output(const std::string& target) {
   if (target.empty()) throw Error("output path is empty; give a file name with -o");
   fs::path p(target);
   if (!p.has_filename()) throw Error(fmt::format("{}: ends with '/'; give a file name", target));
+  if (p.filename().string().size() > kNameMax) {
+    throw Error(fmt::format("{}: the file name is {} bytes long; file systems take at most {}",
+                            target, p.filename().string().size(), kNameMax));
+  }
   // Follow symbolic links (at most 40, as the kernel does): the link stays, its file changes.
   for (int hops = 0;; ++hops) {
     struct stat ls {};
@@ -364,13 +369,20 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   temp_ = temporary_name(dir, d.filename().string(), "tmp");
   auto& reg = registry();
   const std::lock_guard lock(reg.m);
+  // Two outputs of one run under one name: the second would silently replace the first.
+  if (std::any_of(reg.temps.begin(), reg.temps.end(),
+                  [&](const Temporary& t) { return !t.folder && t.dest == dest_; })) {
+    throw Error(fmt::format(
+        "{}: is named for two outputs of this command; give each output its own file name",
+        target_));
+  }
   const int fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) {
     throw Error(fmt::format("{}: cannot create a temporary file in '{}': {}", target_, dir.string(),
                             errno_text(errno)));
   }
   ::close(fd);
-  reg.temps.push_back({temp_, false});
+  reg.temps.push_back({.path = temp_, .folder = false, .dest = dest_});
 }
 
 AtomicFile::~AtomicFile() {
@@ -448,7 +460,7 @@ AtomicFolder::AtomicFolder(std::string target, bool replace) : target_(std::move
     throw Error(fmt::format("{}: cannot create a folder to build it in ({}): {}", target_,
                             fs::path(work_).filename().string(), errno_text(errno)));
   }
-  reg.temps.push_back({work_, true});
+  reg.temps.push_back({.path = work_, .folder = true, .dest = dest_});
 }
 
 AtomicFolder::~AtomicFolder() {
