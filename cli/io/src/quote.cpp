@@ -12,7 +12,10 @@ std::size_t utf8_sequence(std::string_view s, std::size_t i) {
   const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
   const auto cont = [&](std::size_t k) { return i + k < s.size() && (b(k) & 0xC0U) == 0x80U; };
   const unsigned c = b(0);
-  if (c >= 0xC2U && c <= 0xDFU) return cont(1) ? 2 : 0;
+  // U+0080..U+009F (C1 controls, 0xC2 0x80..0x9F) are valid UTF-8 that some terminals obey
+  // (CSI is U+009B): escaped like C0 controls.
+  if (c == 0xC2U) return cont(1) && b(1) >= 0xA0U ? 2 : 0;
+  if (c >= 0xC3U && c <= 0xDFU) return cont(1) ? 2 : 0;
   if (c >= 0xE0U && c <= 0xEFU) {
     if (!cont(1) || !cont(2)) return 0;
     if (c == 0xE0U && b(1) < 0xA0U) return 0;   // overlong

@@ -11,7 +11,8 @@
 namespace sift::io {
 
 /// `s` with every byte that is not printable escaped: \n \r \t as themselves, other control
-/// bytes (including NUL and ESC), DEL and bytes that are not part of valid UTF-8 as \xHH.
+/// bytes (including NUL and ESC), DEL, C1 controls (U+0080..U+009F, which some terminals
+/// obey) and bytes that are not part of valid UTF-8 as \xHH.
 /// Valid multi-byte UTF-8 (a path in Greek, "µm") passes unchanged.
 [[nodiscard]] std::string printable(std::string_view s);
 
