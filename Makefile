@@ -5,7 +5,7 @@
 #   make asan   the test suite under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make plain-sundials  the sim tests with SUNDIALS' own kernels (SIFT_CVODE_WORKAROUNDS=OFF)
 #   make tidy   clang-tidy-14 (.clang-tidy) over the library sources; fails on any finding
-#   make format / format-check, make fuzz, make bench, make clean
+#   make format / format-check, make fuzz (the readers and the option parser), make bench, make clean
 # Packages come from .ci/packages.txt (the one list; .ci/run reads it too).
 JOBS ?= $(shell nproc)
 CMAKE_ARGS ?=
@@ -71,19 +71,22 @@ format-check:
 	@clang-format --dry-run --Werror $(FORMAT_FILES)
 	@echo "format-check: $(words $(FORMAT_FILES)) files formatted as .clang-format says"
 
+FUZZERS = csv audio npy args
 fuzz: deps
 	cmake --preset fuzz $(CMAKE_ARGS)
-	cmake --build --preset fuzz -j $(JOBS) --target fuzz_csv fuzz_audio fuzz_npy
-	@# The three readers are fuzzed at once (FUZZ_SECONDS each, side by side on the cores).
-	@pids=""; for f in csv audio npy; do \
+	cmake --build --preset fuzz -j $(JOBS) --target $(addprefix fuzz_,$(FUZZERS))
+	@# The readers and the option parser are fuzzed at once (FUZZ_SECONDS each, side by side on
+	@# the cores); a fuzzer with tests/fuzz/NAME.dict gets it as its dictionary.
+	@pids=""; for f in $(FUZZERS); do \
 	  work=build/fuzz/corpus-$$f; rm -rf $$work; mkdir -p $$work; \
+	  dict=""; [ -f tests/fuzz/$$f.dict ] && dict=-dict=tests/fuzz/$$f.dict; \
 	  echo "fuzz: $$f for $(FUZZ_SECONDS) s"; \
-	  build/fuzz/tests/fuzz/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
+	  build/fuzz/tests/fuzz/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -timeout=10 $$dict \
 	    -rss_limit_mb=2048 -seed=1 -print_final_stats=1 -artifact_prefix=build/fuzz/ $$work tests/fuzz/corpus/$$f \
 	    2> build/fuzz/fuzz_$$f.log & pids="$$pids $$!"; \
 	done; \
 	failed=0; for p in $$pids; do wait $$p || failed=1; done; \
-	for f in csv audio npy; do \
+	for f in $(FUZZERS); do \
 	  if grep -qE "ERROR: libFuzzer|ERROR: AddressSanitizer|runtime error|SUMMARY: " build/fuzz/fuzz_$$f.log; then \
 	    failed=1; tail -50 build/fuzz/fuzz_$$f.log; fi; \
 	  echo "fuzz $$f: $$(grep -E '^stat::number_of_executed_units' build/fuzz/fuzz_$$f.log)"; \

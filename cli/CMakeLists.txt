@@ -31,9 +31,16 @@ add_library(sift_app STATIC ${CMAKE_CURRENT_SOURCE_DIR}/app/args.cpp
 target_link_libraries(sift_app PUBLIC sift_study PRIVATE CLI11::CLI11)
 sift_target_warnings(sift_app)
 
+# The commands register themselves (a static Registrar in each file), so their objects must be
+# linked whole: an object library, linked into the program and into the option-parser fuzzer
+# (tests/fuzz/fuzz_args.cpp), never a static archive that would drop them.
 file(GLOB SIFT_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/commands/*.cpp)
-add_executable(sift ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp ${SIFT_COMMAND_SOURCES})
-target_link_libraries(sift PRIVATE sift_app CLI11::CLI11)
+add_library(sift_commands OBJECT ${SIFT_COMMAND_SOURCES})
+target_link_libraries(sift_commands PUBLIC sift_app)
+sift_target_warnings(sift_commands)
+
+add_executable(sift ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
+target_link_libraries(sift PRIVATE sift_commands sift_app CLI11::CLI11)
 sift_target_warnings(sift)
 set_target_properties(sift PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

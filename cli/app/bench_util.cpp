@@ -25,9 +25,13 @@ double best_time(const std::function<void()>& f, double min_time) {
 
 void add_bench_output_options(Command* cmd, BenchOutputArgs& a) {
   cmd->add_option("--min-time", a.min_time, "Seconds of repetitions per measurement")
-      ->check(PositiveNumber)
+      ->check(PositiveUpTo(3600.0))
       ->capture_default_str();
   cmd->add_option("--json", a.json, "Write the records as JSON to FILE ('-' = stdout)");
+}
+
+std::FILE* bench_table_stream(const std::string& json) noexcept {
+  return json == "-" ? stderr : stdout;
 }
 
 void write_bench_records(const BenchOutputArgs& a, const nlohmann::json& records) {

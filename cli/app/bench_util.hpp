@@ -3,6 +3,7 @@
 // --json options, and writing the records.
 #pragma once
 
+#include <cstdio>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -23,5 +24,8 @@ struct BenchOutputArgs {
 void add_bench_output_options(Command* cmd, BenchOutputArgs& a);
 /// Writes the records where --json asks (nothing when it is empty).
 void write_bench_records(const BenchOutputArgs& a, const nlohmann::json& records);
+/// Where the text table goes: stdout, or stderr when --json - puts the records on stdout (so
+/// that stdout is one JSON document).
+[[nodiscard]] std::FILE* bench_table_stream(const std::string& json) noexcept;
 
 }  // namespace sift::cli

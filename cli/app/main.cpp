@@ -13,6 +13,7 @@
 
 #include "app/args.hpp"
 #include "app/command.hpp"
+#include "app/option_groups.hpp"
 #include "pipeline/errors.hpp"
 #include "sift/version.hpp"
 
@@ -55,14 +56,13 @@ int main(int argc, char** argv) {
   app.fallthrough();  // --quiet may come after the command name
 
   Command root{&app};
+  add_memory_limit_option(root);
   for (const auto& c : sorted(command_registry())) c.setup(root, globals);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // CLI11's own codes run from 100 upwards; usage errors are 2 here, help/version are 0.
-    const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitUsage;
+    return report_parse_error(app, e);  // help/version: 0; anything else one line and 2
   } catch (const sift::io::Error& e) {  // InputError is one
     fmt::print(stderr, "sift: {}\n", e.what());
     return kExitUsage;

@@ -3,7 +3,19 @@
 
 #include <fmt/core.h>
 
+#include "pipeline/budget.hpp"
+#include "sift/io/limits.hpp"
+
 namespace sift::cli {
+
+void add_memory_limit_option(Command& program) {
+  program.add_byte_size(
+      "--max-memory", [](std::uint64_t bytes) { io::set_memory_limit(bytes); },
+      fmt::format("Memory a run may use: work estimated to need more is refused before it "
+                  "starts, naming the option to change. 512M, 4G, 8GiB or bytes (binary units) "
+                  "[{}G]",
+                  io::kDefaultMemoryLimit >> 30));
+}
 
 void add_emd_options(Command* cmd, EmdArgs& a, const std::string& method_flag) {
   cmd->add_option(method_flag, a.method, "Decomposition: emd | eemd | ceemdan | iceemdan");
@@ -12,13 +24,16 @@ void add_emd_options(Command* cmd, EmdArgs& a, const std::string& method_flag) {
                   "1.10.2) | libeemd (1.4.1) | emd (the emd package 0.4) | matlab "
                   "(docs/conventions-emd.md); the options below override it");
   cmd->add_option("--max-imfs", a.max_imfs,
-                  "Most IMFs (default: the preset's; 0 = floor(log2 n) - 1)");
+                  "Most IMFs (default: the preset's; 0 = floor(log2 n) - 1)")
+      ->check(Range(std::size_t{0}, kMaxImfs));
   cmd->add_option("--stop", a.stop,
-                  "Sifting stop: fixed:10 | snumber:4 (Huang 2003, libeemd) | fixh:4 (emd.m FIX_H) "
-                  "| sd:0.2 | rilling:0.05,0.5,0.05 | pyemd:0.2");
+                  fmt::format("Sifting stop: fixed:10 | snumber:4 (Huang 2003, libeemd) | fixh:4 "
+                              "(emd.m FIX_H) | sd:0.2 | rilling:0.05,0.5,0.05 | pyemd:0.2 (counts "
+                              "at most {})",
+                              kMaxSiftings));
   cmd->add_option("--max-siftings", a.max_siftings,
                   "Cap on the siftings of one IMF (default: the preset's)")
-      ->check(Range(1, 1000000));
+      ->check(Range(1U, kMaxSiftings));
   cmd->add_option("--spline", a.spline, "Envelope spline: not-a-knot | natural | pchip | akima");
   cmd->add_option("--boundary", a.boundary, "mirror | linear | none | antisymmetric");
   cmd->add_option("--mask", a.mask,
@@ -31,7 +46,7 @@ void add_emd_options(Command* cmd, EmdArgs& a, const std::string& method_flag) {
       ->check(Range(1, 64));
   cmd->add_option("--mask-amplitude", a.mask_amplitude,
                   "Mask amplitude over std(x) for IMF 1, over std(IMF k-1) after it")
-      ->check(PositiveNumber);
+      ->check(PositiveUpTo(1000.0));
   cmd->add_option("--mask-rule", a.mask_rule,
                   "adaptive (masks follow the signal's local RMS, refined; order masks always) or "
                   "emd (the emd package's: std of the previous IMF, no refinement); default: emd "
@@ -47,23 +62,25 @@ void add_emd_options(Command* cmd, EmdArgs& a, const std::string& method_flag) {
       "--rpm-file", a.rpm_file,
       "File holding the --rpm-column (default: IN itself); same samples and rate as IN");
   cmd->add_option("--ensemble", a.ensemble, "Ensemble size (eemd/ceemdan/iceemdan)")
-      ->check(PositiveNumber);
-  cmd->add_option("--noise", a.noise, "Noise std relative to std(x)")->check(NonNegativeNumber);
+      ->check(Range(std::size_t{1}, kMaxEnsemble));
+  cmd->add_option("--noise", a.noise, "Noise std relative to std(x)")->check(Range(0.0, 100.0));
   cmd->add_option("--seed", a.seed, "Noise seed: member i uses stream (seed, i)");
-  cmd->add_option("--threads", a.threads, "Worker threads, 0 = all (results do not depend on it)");
+  cmd->add_option("--threads", a.threads, "Worker threads, 0 = all (results do not depend on it)")
+      ->check(Range(std::size_t{0}, kMaxThreads));
 }
 
 void add_spectrum_options(Command* cmd, SpectrumArgs& a) {
   cmd->add_option("--if", a.if_method,
                   "Instantaneous frequency: analytic | nht | dq | gzc (docs/conventions-hht.md)");
-  cmd->add_option("--bins", a.bins, "Frequency bins")->check(Range(1, 1 << 20));
+  cmd->add_option("--bins", a.bins, "Frequency bins")->check(Range(std::size_t{1}, kMaxBins));
   cmd->add_option("--fmin", a.fmin, "Lowest bin edge, Hz (> 0 with --log)")
       ->check(NonNegativeNumber);
   cmd->add_option("--fmax", a.fmax, "Highest bin edge, Hz (0 = fs/2)")->check(NonNegativeNumber);
   cmd->add_flag("--log", a.log, "Logarithmic frequency bins");
   cmd->add_option("--value", a.value, "What a cell holds: energy (a^2/2) | amplitude (a)");
   cmd->add_option("--decimate", a.decimate,
-                  "Samples per time step, averaged (0 = about 2000 steps)");
+                  "Samples per time step, averaged (0 = about 2000 steps)")
+      ->check(Range(std::size_t{0}, kMaxLength));
   cmd->add_flag("--keep-unreliable", a.keep_unreliable,
                 "Also accumulate samples flagged unreliable (ends, negative frequency, "
                 "amplitude near zero)");
@@ -77,17 +94,19 @@ void add_window_options(Command* cmd, WindowArgs& a, bool symmetric_flag) {
   cmd->add_option("--window", a.window,
                   "rectangular | hann | hamming | blackman | blackman_harris | flat_top | kaiser | "
                   "tukey [hann]");
-  cmd->add_option("--beta", a.beta, "Kaiser beta [8.6]");
-  cmd->add_option("--alpha", a.alpha, "Tukey alpha [0.5]");
+  cmd->add_option("--beta", a.beta, "Kaiser beta [8.6]")->check(Range(0.0, 100.0));
+  cmd->add_option("--alpha", a.alpha, "Tukey alpha [0.5]")->check(Range(0.0, 1.0));
   if (symmetric_flag)
     cmd->add_flag("--symmetric", a.symmetric, "Symmetric window instead of periodic (DFT-even)");
 }
 
 void add_hop_options(Command* cmd, HopArgs& a, const std::string& frame_flag,
                      const std::string& hop_default) {
-  cmd->add_option("--hop", a.hop, fmt::format("Samples between frames [{}]", hop_default));
+  cmd->add_option("--hop", a.hop, fmt::format("Samples between frames [{}]", hop_default))
+      ->check(Range(std::size_t{1}, kMaxLength));
   cmd->add_option("--overlap", a.overlap,
-                  fmt::format("Overlap in samples, below {} (instead of --hop)", frame_flag));
+                  fmt::format("Overlap in samples, below {} (instead of --hop)", frame_flag))
+      ->check(Range(std::size_t{0}, kMaxLength - 1));
 }
 
 void add_plot_options(Command* cmd, PlotArgs& a) {
@@ -98,22 +117,26 @@ void add_plot_options(Command* cmd, PlotArgs& a) {
   cmd->add_option("--cmap", a.cmap, "Colour map: viridis, magma or grey");
   cmd->add_option("--db-range", a.db_range,
                   "Colour range in dB below the maximum (default: automatic)")
-      ->check(PositiveNumber);
+      ->check(PositiveUpTo(1000.0));
   cmd->add_option("--title", a.title, "Picture title");
 }
 
-void add_input_options(Command* cmd, InputArgs& args) {
+void add_input_options(Command* cmd, InputArgs& args, NonFinite nonfinite) {
   cmd->add_option("IN", args.path,
                   "Input signal: WAV, FLAC, AIFF, RF64, OGG (libsndfile), CSV (time column + "
                   "values, or one column with --fs) or NPY")
       ->required();
   cmd->add_option("--fs", args.sample_rate,
                   "Sample rate in Hz; required for CSV/NPY without a time axis, checked against "
-                  "the file otherwise");
+                  "the file otherwise")
+      ->check(PositiveUpTo(kMaxSampleRate));
   cmd->add_option("--channel", args.channel,
                   "Channel to analyse: 1-based index or column name (default: the first)");
-  cmd->add_flag("--allow-nonfinite", args.allow_nonfinite,
-                "Accept NaN/Inf samples instead of refusing the file");
+  if (nonfinite == NonFinite::allowed) {
+    cmd->add_flag("--allow-nonfinite", args.allow_nonfinite,
+                  "Accept NaN/Inf samples instead of refusing the file; they propagate to the "
+                  "frames (and bins) that hold them");
+  }
 }
 
 io::Provenance provenance(const Command* cmd, const Globals& g) {
@@ -141,9 +164,9 @@ void add_absorber_options(Command* cmd, AbsorberArgs& args) {
                   "(0.7x at the lowest rpm to 1.3x at the highest, linear)")
       ->check(IsMember({"off", "fixed", "follow", "modified", "table"}));
   cmd->add_option("--order", args.order, "Engine order the absorber follows (default 2)")
-      ->check(PositiveNumber);
+      ->check(PositiveUpTo(1000.0));
   cmd->add_option("--freq", args.frequency, "Absorber frequency in Hz for --scheme fixed")
-      ->check(PositiveNumber);
+      ->check(PositiveUpTo(1e6));
 }
 
 }  // namespace sift::cli

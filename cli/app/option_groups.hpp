@@ -17,8 +17,17 @@
 
 namespace sift::cli {
 
-/// IN, --fs, --channel, --allow-nonfinite.
-void add_input_options(Command* cmd, InputArgs& args);
+/// --max-memory SIZE on the program: sets io::set_memory_limit as soon as the command line is
+/// read, before any command runs (also when given after the command: sift stft ... --max-memory).
+void add_memory_limit_option(Command& program);
+
+/// Whether a command can process NaN/Inf samples (the STFT family: they propagate to the
+/// frames holding them) and so offers --allow-nonfinite; the decompositions cannot.
+enum class NonFinite { refused, allowed };
+/// --fs: the highest sample rate taken, Hz.
+inline constexpr double kMaxSampleRate = 1e12;
+/// IN, --fs, --channel and, where the command can honour it, --allow-nonfinite.
+void add_input_options(Command* cmd, InputArgs& args, NonFinite nonfinite = NonFinite::refused);
 /// The provenance of the running command: the command line and the value of every option of
 /// `cmd` (defaults included).
 [[nodiscard]] io::Provenance provenance(const Command* cmd, const Globals& g);

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
 #include "sift/hht/emd.hpp"
 #include "sift/hht/presets.hpp"
@@ -41,7 +42,12 @@ void apply_stop_rule(const std::string& spec, hht::SiftingOptions& s) {
   if (colon == std::string::npos || colon + 1 == spec.size()) throw usage();
   const std::string kind = spec.substr(0, colon);
   const std::vector<double> v = numbers_of(spec.substr(colon + 1), spec);
-  const bool whole = v.size() == 1 && v[0] >= 1.0 && v[0] < 1e9 && v[0] == std::floor(v[0]);
+  const bool whole = v.size() == 1 && v[0] >= 1.0 && v[0] == std::floor(v[0]);
+  if (whole && v[0] > kMaxSiftings && (kind == "fixed" || kind == "snumber" || kind == "fixh")) {
+    throw InputError(fmt::format(
+        "--stop '{}': {} siftings is more than the {} an IMF may take; give {}:N with N <= {}",
+        spec, v[0], kMaxSiftings, kind, kMaxSiftings));
+  }
   if (kind == "fixed" && whole) {
     s.rule = hht::StopRule::fixed;
     s.fixed_siftings = static_cast<unsigned>(v[0]);
@@ -308,12 +314,14 @@ hht::HilbertSpectrumOptions spectrum_options(const SpectrumArgs& a, std::size_t 
 }
 
 HhtRun run_hht(const io::Channel& ch, const EmdArgs& e, const SpectrumArgs& s, const Globals& g,
-               std::span<const double> rpm) {
+               std::span<const double> rpm, double dense_maps) {
   const auto io = instantaneous_options(s, ch.sample_rate);
   const auto so = spectrum_options(s, ch.samples.size());
   if (so.grid.fmax != 0.0 && so.grid.fmax <= so.grid.fmin) {
     throw InputError(fmt::format("--fmax {} must be above --fmin {}", so.grid.fmax, so.grid.fmin));
   }
+  check_decomposition_memory(ch.samples.size(), e, ch.path);
+  check_hilbert_memory(ch.samples.size(), e, s, dense_maps);
   HhtRun r;
   r.decomposition = decompose(ch.samples, e, g, ch.sample_rate, rpm);
   r.instantaneous = hht::instantaneous(r.decomposition, io);

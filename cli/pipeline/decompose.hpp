@@ -97,7 +97,10 @@ struct HhtRun {
   hht::Instantaneous instantaneous;
   hht::HilbertSpectrum spectrum;
 };
+/// Refuses first (io::Error) when the decomposition and the spectrum, with `dense_maps` dense
+/// steps x bins copies the caller will make (pipeline/budget.hpp), exceed the memory limit.
 [[nodiscard]] HhtRun run_hht(const io::Channel& ch, const EmdArgs& e, const SpectrumArgs& s,
-                             const Globals& g, std::span<const double> rpm = {});
+                             const Globals& g, std::span<const double> rpm = {},
+                             double dense_maps = 0.0);
 
 }  // namespace sift::cli

@@ -4,16 +4,28 @@
 #include <fmt/core.h>
 
 #include "pipeline/errors.hpp"
+#include "sift/io/atomic_file.hpp"
 #include "sift/io/writers.hpp"
 #include "sift/plot/colormap.hpp"
 #include "sift/plot/render.hpp"
 
 namespace sift::cli {
 
+// The folder is writable as far as check_writable can tell (root passes access() everywhere);
+// creating (and removing) a temporary file beside the target proves it, or fails naming the
+// path and the OS's reason (a read-only or pseudo file system such as /proc).
+void check_picture_output(const std::string& path, double width, double height, bool svg) {
+  io::check_writable(path);
+  plot::check_render_memory(path, width, height, svg);
+  io::AtomicFile probe(path);
+  (void)probe.stream();
+}
+
 void check_plot_outputs(const PlotArgs& a) {
   (void)plot::parse_colormap(a.cmap);  // a bad name fails now, not after the computation
-  if (!a.png.empty()) io::check_writable(a.png);
-  if (!a.svg.empty()) io::check_writable(a.svg);
+  const auto w = static_cast<double>(a.width), h = static_cast<double>(a.height);
+  if (!a.png.empty()) check_picture_output(a.png, w, h, false);
+  if (!a.svg.empty()) check_picture_output(a.svg, w, h, true);
 }
 
 void write_plot(const plot::Figure& fig, const PlotArgs& a) {

@@ -24,8 +24,12 @@ struct PlotArgs {
   [[nodiscard]] bool wanted() const noexcept { return !png.empty() || !svg.empty(); }
 };
 
-/// Checks the picture's folders before long work starts (InputError naming the path).
+/// Checks the pictures' paths before long work starts: the folder takes a new file (a
+/// temporary one is created and removed) and the picture fits the memory limit; io::Error
+/// naming the path and the reason otherwise.
 void check_plot_outputs(const PlotArgs& a);
+/// The same for one picture of width x height (px for PNG, pt for SVG).
+void check_picture_output(const std::string& path, double width, double height, bool svg);
 /// Writes the figure to the PNG and/or SVG the options ask for (atomic writes).
 void write_plot(const plot::Figure& fig, const PlotArgs& a);
 

@@ -1,5 +1,6 @@
-# libFuzzer targets for the readers (clang only: configure with the `fuzz` preset, which
-# instruments everything it builds; `make fuzz` builds only these targets and sift::io).
+# libFuzzer targets for the readers and the option parser (clang only: configure with the
+# `fuzz` preset, which instruments everything it builds; `make fuzz` builds only these targets
+# and what they link: sift::io for the readers, every library for the parser's command tree).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SIFT_BUILD_FUZZERS needs clang++ (use: cmake --preset fuzz)")
 endif()
@@ -11,3 +12,9 @@ foreach(name csv audio npy)
   target_link_libraries(fuzz_${name} PRIVATE sift::io)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The option parser: the program's whole command tree (the commands' objects), parsed with the
+# commands' actions skipped.
+add_executable(fuzz_args fuzz_args.cpp)
+target_link_libraries(fuzz_args PRIVATE sift_commands sift_app)
+target_link_options(fuzz_args PRIVATE -fsanitize=fuzzer)

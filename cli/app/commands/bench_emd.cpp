@@ -21,6 +21,7 @@
 #include "app/bench_util.hpp"
 #include "app/command.hpp"
 #include "app/option_groups.hpp"
+#include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
 #include "sift/fft/plan.hpp"
 #include "sift/hht/emd.hpp"
@@ -48,7 +49,8 @@ void run_one(const Args& a, const sift::cli::Globals& g, const std::string& labe
   std::vector<double> logn, logt;
   const std::size_t first = records.size();
   for (std::size_t n : a.sizes) {
-    if (n < 16) throw sift::cli::InputError(fmt::format("--sizes: {} is below 16", n));
+    const sift::cli::EmdArgs e;  // a plain EMD's memory (masked ones hold fewer IMFs)
+    sift::cli::check_decomposition_memory(n, e, fmt::format("--sizes {}", n));
     std::mt19937_64 gen(20240607);
     std::normal_distribution<double> nd;  // input only; its exact values do not matter
     std::vector<double> x(n);
@@ -77,7 +79,8 @@ void run_one(const Args& a, const sift::cli::Globals& g, const std::string& labe
     logn.push_back(std::log(static_cast<double>(n)));
     logt.push_back(std::log(emd_s));
     if (!g.quiet) {
-      fmt::print("{:>10} {:>9} {:>11.6f} {:>11.6f} {:>9.1f} {:>18.2f} {:>9}\n", label, n, emd_s,
+      fmt::print(sift::cli::bench_table_stream(a.out.json),
+                 "{:>10} {:>9} {:>11.6f} {:>11.6f} {:>9.1f} {:>18.2f} {:>9}\n", label, n, emd_s,
                  fft_s, emd_s / fft_s, ns, siftings);
     }
   }
@@ -98,7 +101,9 @@ void run_one(const Args& a, const sift::cli::Globals& g, const std::string& labe
     exponent = sxy / sxx;
   }
   for (std::size_t i = first; i < records.size(); ++i) records[i]["time_exponent"] = exponent;
-  if (!g.quiet && logn.size() >= 2) fmt::print("{:>10} time ~ N^{:.3f}\n", label, exponent);
+  if (!g.quiet && logn.size() >= 2)
+    fmt::print(sift::cli::bench_table_stream(a.out.json), "{:>10} time ~ N^{:.3f}\n", label,
+               exponent);
 }
 
 void run(const Args& a, const sift::cli::Globals& g) {
@@ -117,7 +122,8 @@ void run(const Args& a, const sift::cli::Globals& g) {
                                    .spline = hht::Spline::not_a_knot});
   }
   if (!g.quiet) {
-    fmt::print("{:>10} {:>9} {:>11} {:>11} {:>9} {:>18} {:>9}\n", "setting", "n", "emd_s", "fft_s",
+    fmt::print(sift::cli::bench_table_stream(a.out.json),
+               "{:>10} {:>9} {:>11} {:>11} {:>9} {:>18} {:>9}\n", "setting", "n", "emd_s", "fft_s",
                "ratio", "ns/sample/sifting", "siftings");
   }
   for (const auto& [label, opts] : settings) {
@@ -145,7 +151,9 @@ void setup(sift::cli::Command& bench, sift::cli::Globals& g) {
   auto* cmd = bench.add_subcommand(
       "emd", "EMD of white noise (10 siftings per IMF) against FFTW r2c on the same signal");
   auto a = std::make_shared<Args>();
-  cmd->add_option("--sizes", a->sizes, "Signal lengths")->delimiter(',');
+  cmd->add_option("--sizes", a->sizes, "Signal lengths")
+      ->delimiter(',')
+      ->check(sift::cli::Range(std::size_t{16}, sift::cli::kMaxLength));
   cmd->add_option("--preset", a->presets,
                   "Time these presets' own settings instead of 10 fixed siftings "
                   "(default,rilling,pyemd,libeemd,emd,matlab)")
@@ -153,7 +161,8 @@ void setup(sift::cli::Command& bench, sift::cli::Globals& g) {
   cmd->add_option("--mask", a->mask,
                   "Also time each setting with these masks, in cycles per sample (0 .. 0.5), one "
                   "IMF each, e.g. 0.2,0.1")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(sift::cli::PositiveUpTo(0.5));
   cmd->add_option("--mask-phases", a->mask_phases, "Phases of each mask")
       ->check(sift::cli::Range(1, 64));
   sift::cli::add_bench_output_options(cmd, a->out);

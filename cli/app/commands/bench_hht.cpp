@@ -17,6 +17,7 @@
 #include "app/bench_util.hpp"
 #include "app/command.hpp"
 #include "app/option_groups.hpp"
+#include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
 #include "sift/fft/stft.hpp"
 #include "sift/hht/emd.hpp"
@@ -71,11 +72,20 @@ void run(const Args& a, const sift::cli::Globals& g) {
 
   nlohmann::json records = nlohmann::json::array();
   if (!g.quiet) {
-    fmt::print("{:>8} {:>6} {:>10} {:>10} {:>10} {:>10} {:>9} {:>11}\n", "n", "imfs", "emd_s",
+    fmt::print(sift::cli::bench_table_stream(a.out.json),
+               "{:>8} {:>6} {:>10} {:>10} {:>10} {:>10} {:>9} {:>11}\n", "n", "imfs", "emd_s",
                "if+spec_s", "stft_s", "steps", "hht/stft", "(no emd)");
   }
   for (std::size_t n : a.sizes) {
     if (n < a.frame) throw sift::cli::InputError(fmt::format("--sizes: {} is below --frame", n));
+    sift::cli::SpectrumArgs sa;
+    sa.bins = so.grid.bins;
+    sa.decimate = a.hop;
+    const sift::cli::EmdArgs e;
+    sift::cli::check_decomposition_memory(n, e, fmt::format("--sizes {}", n));
+    sift::cli::check_hilbert_memory(n, e, sa, 1.0);
+    sift::cli::check_stft_memory(n, st, 1.0,
+                                 fmt::format("--sizes {} --frame {} --hop {}", n, a.frame, a.hop));
     const auto x = signal(n, a.fs);
     hht::Decomposition d;
     const double emd_s = best_time([&] { d = hht::emd(x, eo); }, a.out.min_time);
@@ -109,7 +119,8 @@ void run(const Args& a, const sift::cli::Globals& g) {
                        {"ratio_hht_to_stft", ratio},
                        {"ratio_without_emd", spec_s / stft_s}});
     if (!g.quiet) {
-      fmt::print("{:>8} {:>6} {:>10.5f} {:>10.5f} {:>10.5f} {:>10} {:>9.1f} {:>11.1f}\n", n,
+      fmt::print(sift::cli::bench_table_stream(a.out.json),
+                 "{:>8} {:>6} {:>10.5f} {:>10.5f} {:>10.5f} {:>10} {:>9.1f} {:>11.1f}\n", n,
                  d.size(), emd_s, spec_s, stft_s, steps, ratio, spec_s / stft_s);
     }
   }
@@ -120,12 +131,14 @@ void setup(sift::cli::Command& bench, sift::cli::Globals& g) {
   auto* cmd = bench.add_subcommand(
       "hht", "Hilbert spectrum (EMD + IF + map) against the STFT on the same signal and grid");
   auto a = std::make_shared<Args>();
-  cmd->add_option("--sizes", a->sizes, "Signal lengths")->delimiter(',');
+  cmd->add_option("--sizes", a->sizes, "Signal lengths")
+      ->delimiter(',')
+      ->check(sift::cli::Range(std::size_t{16}, sift::cli::kMaxLength));
   cmd->add_option("--frame", a->frame, "STFT frame (the grid has frame/2 + 1 bins)")
       ->check(sift::cli::Range(2, 1 << 20));
   cmd->add_option("--hop", a->hop, "STFT hop = HHT time step, samples")
       ->check(sift::cli::Range(1, 1 << 20));
-  cmd->add_option("--fs", a->fs, "Sample rate, Hz")->check(sift::cli::PositiveNumber);
+  cmd->add_option("--fs", a->fs, "Sample rate, Hz")->check(sift::cli::PositiveUpTo(1e12));
   cmd->add_option("--if", a->if_method, "analytic | nht | dq | gzc");
   sift::cli::add_bench_output_options(cmd, a->out);
   cmd->callback([a, &g] { run(*a, g); });

@@ -6,10 +6,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <memory>
 
+#include "app/bench_util.hpp"
 #include "app/command.hpp"
+#include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
 #include "sift/io/writers.hpp"
 #include "sift/sim/dual_clutch.hpp"
@@ -40,6 +43,11 @@ void run(const Args& a, const sift::cli::Globals& g) {
   } catch (const std::invalid_argument& e) {
     throw sift::cli::InputError(e.what());
   }
+  const double rows = std::floor(a.duration * a.fs) + 1.0;
+  sift::cli::check_table_memory(
+      rows, 64.0, 2.0,
+      fmt::format("--duration {:g} s at --fs {:g} Hz ({:g} rows)", a.duration, a.fs, rows),
+      "give a shorter --duration or a lower --fs");
   double best = 1e300;
   double best_cpu = 1e300;  // process CPU time: less disturbed than wall time on a busy machine
   sim::SimResult r;
@@ -71,6 +79,7 @@ void run(const Args& a, const sift::cli::Globals& g) {
                                  {"repeat", a.repeat}};
   if (!g.quiet || a.json.empty()) {
     fmt::print(
+        sift::cli::bench_table_stream(a.json),
         "sweep {:g} s at {:g} Hz output (rtol {:g}, atol {:g}): wall {:.3f} s, {:.1f}x real "
         "time (cpu {:.3f} s, {:.1f}x)\n  per simulated second: {:.0f} steps, {:.0f} RHS, {:.1f} "
         "Jacobians\n",
@@ -90,12 +99,15 @@ void setup(sift::cli::Command& bench, sift::cli::Globals& g) {
   auto* cmd = bench.add_subcommand(
       "sim", "Simulator speed: the 30 s engine sweep at 10 kHz output (goal >= 200x real time)");
   auto a = std::make_shared<Args>();
-  cmd->add_option("--duration", a->duration, "Simulated seconds")->check(sift::cli::PositiveNumber);
-  cmd->add_option("--fs", a->fs, "Output rate in Hz")->check(sift::cli::PositiveNumber);
+  cmd->add_option("--duration", a->duration, "Simulated seconds")
+      ->check(sift::cli::PositiveUpTo(1e6));
+  cmd->add_option("--fs", a->fs, "Output rate in Hz")->check(sift::cli::PositiveUpTo(1e7));
   cmd->add_option("--repeat", a->repeat, "Runs; the fastest counts")
       ->check(sift::cli::Range(1, 100));
-  cmd->add_option("--rtol", a->rtol, "Relative tolerance (default: the library's)");
-  cmd->add_option("--atol", a->atol, "Absolute tolerance (default: the library's)");
+  cmd->add_option("--rtol", a->rtol, "Relative tolerance (default: the library's)")
+      ->check(sift::cli::PositiveUpTo(0.5));
+  cmd->add_option("--atol", a->atol, "Absolute tolerance (default: the library's)")
+      ->check(sift::cli::PositiveUpTo(1e3));
   cmd->add_option("--json", a->json, "Write the record as JSON to FILE ('-' = stdout)");
   cmd->callback([a, &g] { run(*a, g); });
 }

@@ -17,6 +17,7 @@
 #include "app/bench_util.hpp"
 #include "app/command.hpp"
 #include "app/option_groups.hpp"
+#include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
 #include "sift/fft/plan.hpp"
 #include "sift/fft/stft.hpp"
@@ -36,13 +37,13 @@ struct Args {
 using sift::cli::best_time;
 
 void run(const Args& a, const sift::cli::Globals& g) {
-  if (a.hop_divisor == 0) throw sift::cli::InputError("--hop-divisor must be at least 1");
   std::mt19937_64 gen(7);
   std::vector<double> x(a.length);
   for (double& v : x) v = static_cast<double>(gen() >> 11) * 0x1.0p-53 - 0.5;
   nlohmann::json records = nlohmann::json::array();
   if (!g.quiet)
-    fmt::print("{:>7} {:>6} {:>8} {:>11} {:>11} {:>7} {:>12}\n", "frame", "hop", "frames", "stft_s",
+    fmt::print(sift::cli::bench_table_stream(a.out.json),
+               "{:>7} {:>6} {:>8} {:>11} {:>11} {:>7} {:>12}\n", "frame", "hop", "frames", "stft_s",
                "raw_fft_s", "ratio", "Msamples/s");
   for (std::size_t frame : a.frames) {
     const std::size_t hop = std::max<std::size_t>(1, frame / a.hop_divisor);
@@ -51,6 +52,9 @@ void run(const Args& a, const sift::cli::Globals& g) {
     if (a.length < frame)
       throw sift::cli::InputError(
           fmt::format("--length {} is below the frame {}", a.length, frame));
+    // The spectrogram and the raw FFTs' frames x bins (as much again).
+    sift::cli::check_stft_memory(
+        a.length, opts, 2.0, fmt::format("--length {} --frames {} (hop {})", a.length, frame, hop));
     fft::Spectrogram s;
     fft::stft(x, opts, s);  // plans and sizes the output outside the timing
     const double stft_s = best_time([&] { fft::stft(x, opts, s); }, a.out.min_time);
@@ -80,7 +84,8 @@ void run(const Args& a, const sift::cli::Globals& g) {
                        {"ratio_to_fft", ratio},
                        {"samples_per_s", rate}});
     if (!g.quiet)
-      fmt::print("{:>7} {:>6} {:>8} {:>11.6f} {:>11.6f} {:>7.3f} {:>12.1f}\n", frame, hop, count,
+      fmt::print(sift::cli::bench_table_stream(a.out.json),
+                 "{:>7} {:>6} {:>8} {:>11.6f} {:>11.6f} {:>7.3f} {:>12.1f}\n", frame, hop, count,
                  stft_s, raw_s, ratio, rate / 1e6);
   }
   sift::cli::write_bench_records(a.out, records);
@@ -90,10 +95,13 @@ void setup(sift::cli::Command& bench, sift::cli::Globals& g) {
   auto* cmd = bench.add_subcommand(
       "stft", "STFT throughput and its ratio to raw FFTW on the same frames (goal <= 1.25)");
   auto a = std::make_shared<Args>();
-  cmd->add_option("--frames", a->frames, "Frame sizes")->delimiter(',');
+  cmd->add_option("--frames", a->frames, "Frame sizes")
+      ->delimiter(',')
+      ->check(sift::cli::Range(std::size_t{1}, sift::cli::kMaxLength));
   cmd->add_option("--length", a->length, "Signal length in samples")
-      ->check(sift::cli::PositiveNumber);
-  cmd->add_option("--hop-divisor", a->hop_divisor, "hop = frame / this");
+      ->check(sift::cli::Range(std::size_t{1}, sift::cli::kMaxLength));
+  cmd->add_option("--hop-divisor", a->hop_divisor, "hop = frame / this")
+      ->check(sift::cli::Range(std::size_t{1}, sift::cli::kMaxLength));
   sift::cli::add_bench_output_options(cmd, a->out);
   cmd->callback([a, &g] { run(*a, g); });
 }

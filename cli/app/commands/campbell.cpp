@@ -47,7 +47,6 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
   if (!range.ramp || !(hi > lo)) {
     throw InputError(fmt::format("--rpm '{}': give LO:HI with LO < HI, e.g. 1500:4500", a.rpm));
   }
-  if (a.points < 2) throw InputError("--points must be at least 2");
   dual_clutch::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
   sift::cli::apply_absorber(a.absorber, p, lo, hi);
   std::vector<double> orders = a.orders;
@@ -123,9 +122,11 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
   cmd->add_option("--gear", a->gear, "Gear 1..6 or all");
   cmd->add_option("--orders", a->orders, "Engine orders (default: the configuration's harmonics)")
       ->delimiter(',')
-      ->check(sift::cli::PositiveNumber);
+      ->check(sift::cli::PositiveUpTo(1000.0));
   cmd->add_option("--rpm", a->rpm, "Engine speed range LO:HI in rpm");
-  cmd->add_option("--points", a->points, "rpm grid points");
+  cmd->add_option("--points", a->points,
+                  "rpm grid points (an eigenproblem per gear each: 10^5 take about 30 s)")
+      ->check(sift::cli::Range(std::size_t{2}, std::size_t{100000}));
   cmd->add_flag("--json", a->json, "Print the crossings and frequency ranges as JSON");
   sift::cli::add_plot_options(cmd, a->plot);
   cmd->add_option("-o,--output", a->path,

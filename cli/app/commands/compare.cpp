@@ -10,6 +10,7 @@
 
 #include "app/command.hpp"
 #include "app/option_groups.hpp"
+#include "pipeline/budget.hpp"
 #include "pipeline/decompose.hpp"
 #include "pipeline/errors.hpp"
 #include "pipeline/figures.hpp"
@@ -52,6 +53,9 @@ void run(const Args& a, const sift::cli::Globals& g) {
   so.frame_size = a.frame;
   so.hop_size = a.hop;
   so.sample_rate = fs;
+  // The spectrogram, its magnitudes, the kept band and the picture's copy.
+  sift::cli::check_stft_memory(ch.samples.size(), so, 3.0,
+                               fmt::format("--frame {} --hop {}", a.frame, a.hop));
   const fft::MagnitudeSpectrogram stft =
       fft::spectrogram(ch.samples, so, fft::SpectrumScaling::peak);
   // Keep the STFT bins up to fmax.
@@ -69,7 +73,7 @@ void run(const Args& a, const sift::cli::Globals& g) {
   const double df = fs / static_cast<double>(so.fft_size());
   sa.bins = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(fmax / df)));
   sa.decimate = a.hop;
-  const sift::cli::HhtRun h = sift::cli::run_hht(ch, a.emd, sa, g, rpm);
+  const sift::cli::HhtRun h = sift::cli::run_hht(ch, a.emd, sa, g, rpm, 2.0);
   const fft::RowMatrix<double> hmap = h.spectrum.dense();
 
   const std::string label = "amplitude (dB)";

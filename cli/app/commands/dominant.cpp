@@ -18,6 +18,7 @@
 
 #include "app/command.hpp"
 #include "app/option_groups.hpp"
+#include "pipeline/budget.hpp"
 #include "pipeline/decompose.hpp"
 #include "pipeline/errors.hpp"
 #include "pipeline/figures.hpp"
@@ -134,7 +135,7 @@ Result orders_result(const sift::cli::OrderCut& c, const std::vector<sift::cli::
 
 Result hht_track(const sift::io::Channel& ch, std::span<const double> rpm, const Args& a, double lo,
                  double hi, const sift::cli::Globals& g, std::optional<plot::Heatmap>& map) {
-  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm);
+  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm, a.plot.wanted() ? 1.0 : 0.0);
   if (a.plot.wanted()) {
     const bool energy = r.spectrum.value == hht::SpectrumValue::energy;
     map = sift::cli::time_frequency_map(
@@ -178,6 +179,9 @@ Result stft_track(const sift::io::Channel& ch, std::span<const double> rpm, cons
   so.frame_size = a.frame;
   so.hop_size = a.hop;
   so.sample_rate = ch.sample_rate;
+  // The spectrogram, its magnitudes, the picture's copy and the ridge search's.
+  sift::cli::check_stft_memory(ch.samples.size(), so, 3.0,
+                               fmt::format("--frame {} --hop {}", a.frame, a.hop));
   if (!a.orders.empty()) {
     // Peak scaling: a sinusoid of amplitude A reads A.
     const auto s = fft::spectrogram(ch.samples, so, fft::SpectrumScaling::peak);
@@ -223,18 +227,8 @@ Result stft_track(const sift::io::Channel& ch, std::span<const double> rpm, cons
 
 // Everything about --tracks and --orders that can be refused before the input is read.
 void check_track_options(const Args& a) {
-  if (a.tracks && (*a.tracks < 1 || *a.tracks > kMaxTracks)) {
-    throw InputError(
-        fmt::format("--tracks {}: give a number of ridges in [1, {}]", *a.tracks, kMaxTracks));
-  }
-  if (!(a.ridge_gap >= 0.0) || !std::isfinite(a.ridge_gap)) {
-    throw InputError(fmt::format("--ridge-gap {}: give a width in Hz, 0 or above", a.ridge_gap));
-  }
+  // --tracks, --ridge-gap and --order-width are range-checked as they are parsed.
   if (a.ridge_gap > 0.0 && !a.tracks) throw InputError("--ridge-gap needs --tracks K");
-  if (!(a.order_width >= 0.0) || !std::isfinite(a.order_width)) {
-    throw InputError(
-        fmt::format("--order-width {}: give a width in Hz, 0 or above", a.order_width));
-  }
   if (a.orders.empty()) {
     if (a.order_width > 0.0) throw InputError("--order-width needs --orders O1,O2,...");
     return;
@@ -269,6 +263,11 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
     throw InputError("--method '" + a.method + "': use hht or stft");
   }
   check_track_options(a);
+  if (a.in.allow_nonfinite && a.method == "hht") {
+    throw InputError(
+        "--allow-nonfinite: --method hht cannot decompose NaN/Inf samples; use --method stft, "
+        "or clean the signal");
+  }
   if (a.output.empty() && !a.plot.wanted()) {
     throw InputError("sift dominant: nothing to write; give -o track.csv and/or --png/--svg");
   }
@@ -312,29 +311,33 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
       "dominant",
       "Dominant-frequency track, the K strongest ridges or engine-order cuts by HHT or STFT");
   auto a = std::make_shared<Args>();
-  sift::cli::add_input_options(cmd, a->in);
+  sift::cli::add_input_options(cmd, a->in, sift::cli::NonFinite::allowed);
   cmd->add_option("--method", a->method, "hht | stft");
   cmd->add_option("--band", a->band, "LO:HI in Hz: look only inside this band");
   cmd->add_option("--jump-penalty", a->jump_penalty,
                   "Ridge continuity: cost per squared bin of jump, in ln(energy) (0 = none)")
       ->check(sift::cli::NonNegativeNumber);
   cmd->add_option("--max-jump", a->max_jump,
-                  "hht: jumps beyond this many bins cost no more than this one (0 = no cap)");
+                  "hht: jumps beyond this many bins cost no more than this one (0 = no cap)")
+      ->check(sift::cli::Range(std::size_t{0}, sift::cli::kMaxBins));
   cmd->add_flag("--imf-column", a->imf_column, "hht: add the 1-based IMF of each point");
   cmd->add_option("--tracks", a->tracks,
                   "The K strongest ridges, K in [1, 1000]: time_s,freq_hz_1,energy_1,...; each is "
                   "tracked after clearing --ridge-gap around those before, then all are sorted "
-                  "by summed energy");
+                  "by summed energy")
+      ->check(sift::cli::Range(1LL, kMaxTracks));
   cmd->add_option("--ridge-gap", a->ridge_gap,
                   "--tracks: Hz cleared on each side of a ridge before the next is tracked (0 = "
-                  "3 widths of the ridge's bin; stft: 3 fs/frame)");
+                  "3 widths of the ridge's bin; stft: 3 fs/frame)")
+      ->check(sift::cli::NonNegativeNumber);
   cmd->add_option("--orders", a->orders,
                   "Engine orders O1,O2,... (with --rpm-column): time_s,rpm,order_O1,... the "
                   "amplitude of each order along the run, nan above Nyquist");
   cmd->add_option("--order-width", a->order_width,
                   "--orders: full width in Hz summed around each order's frequency (0 = stft: "
                   "4 fs/frame, the Hann main lobe, plus the order's sweep during the frame; hht: "
-                  "one order, rpm/60, or 4 bins if wider)");
+                  "one order, rpm/60, or 4 bins if wider)")
+      ->check(sift::cli::NonNegativeNumber);
   sift::cli::add_emd_options(cmd, a->emd, "--emd-method");
   sift::cli::add_spectrum_options(cmd, a->spectrum);
   cmd->add_option("--frame", a->frame, "stft: frame length, samples")

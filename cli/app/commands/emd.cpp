@@ -10,6 +10,7 @@
 
 #include "app/command.hpp"
 #include "app/option_groups.hpp"
+#include "pipeline/budget.hpp"
 #include "pipeline/decompose.hpp"
 #include "pipeline/errors.hpp"
 #include "pipeline/figures.hpp"
@@ -81,6 +82,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   if (!a.summary.empty()) sift::io::check_writable(a.summary);
   const auto [ch, rpm] = sift::cli::load_decomposition_input(a.in, a.emd);
   const std::size_t n = ch.samples.size();
+  sift::cli::check_decomposition_memory(n, a.emd, ch.path);
   const auto t0 = std::chrono::steady_clock::now();
   const hht::Decomposition d = sift::cli::decompose(ch.samples, a.emd, g, ch.sample_rate, rpm);
   const double seconds =

@@ -15,6 +15,7 @@
 #include "pipeline/errors.hpp"
 #include "pipeline/inputs.hpp"
 #include "pipeline/powertrain_config.hpp"
+#include "sift/io/limits.hpp"
 #include "sift/io/writers.hpp"
 #include "sift/sim/dual_clutch.hpp"
 #include "sift/sim/modes.hpp"
@@ -43,9 +44,9 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
   if (!(a.fmax > a.fmin)) {
     throw sift::cli::InputError(fmt::format("--fmin {} must be below --fmax {}", a.fmin, a.fmax));
   }
-  if (a.points < 1 || (a.points == 1 && a.fmax != a.fmin)) {
-    throw sift::cli::InputError("--points must be at least 2");
-  }
+  // The frequencies, the response and the five columns written (--points is range-checked).
+  sift::io::check_memory(static_cast<double>(a.points) * 8.0 * 8.0,
+                         fmt::format("--points {}", a.points), "give fewer --points");
   sim::dual_clutch::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
   sift::cli::apply_absorber(a.absorber, p);
   const auto gears = sift::cli::parse_gears(a.gear, p, "--gear");
@@ -99,12 +100,14 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
                   "Output coordinate: NODE (its angle) or NODE-NODE (relative angle, e.g. J2-J1)");
   cmd->add_option("--quantity", a->quantity, "angle, velocity or acceleration of the output")
       ->check(sift::cli::IsMember({"angle", "velocity", "acceleration"}));
-  cmd->add_option("--fmin", a->fmin, "Lowest frequency in Hz")->check(sift::cli::PositiveNumber);
-  cmd->add_option("--fmax", a->fmax, "Highest frequency in Hz")->check(sift::cli::PositiveNumber);
-  cmd->add_option("--points", a->points, "Number of frequencies");
+  cmd->add_option("--fmin", a->fmin, "Lowest frequency in Hz")->check(sift::cli::PositiveUpTo(1e6));
+  cmd->add_option("--fmax", a->fmax, "Highest frequency in Hz")
+      ->check(sift::cli::PositiveUpTo(1e6));
+  cmd->add_option("--points", a->points, "Number of frequencies")
+      ->check(sift::cli::Range(std::size_t{2}, std::size_t{10000000}));
   cmd->add_flag("--log", a->log, "Logarithmic frequency spacing (default linear)");
   cmd->add_option("--rpm", a->rpm, "Engine speed at which an rpm-following absorber is tuned")
-      ->check(sift::cli::PositiveNumber);
+      ->check(sift::cli::PositiveUpTo(1e5));
   cmd->add_option("-o,--out", a->path, "Output file: .csv, .npy or .json")->required();
   cmd->callback([a, cmd, &g] { run(*a, cmd, g); });
 }

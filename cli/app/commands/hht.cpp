@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -15,10 +16,12 @@
 
 #include "app/command.hpp"
 #include "app/option_groups.hpp"
+#include "pipeline/budget.hpp"
 #include "pipeline/decompose.hpp"
 #include "pipeline/errors.hpp"
 #include "pipeline/figures.hpp"
 #include "pipeline/inputs.hpp"
+#include "sift/io/quote.hpp"
 #include "sift/io/writers.hpp"
 
 namespace {
@@ -72,6 +75,17 @@ std::vector<double> rpm_from_manifest(const std::string& trace, const sift::io::
   nlohmann::json m;
   try {
     m = nlohmann::json::parse(in);
+    // The manifest must describe this trace: simulate records the rows and the rate it wrote.
+    const auto rows = m.at("rows").get<double>();
+    const auto rate = m.at("sample_rate").get<double>();
+    if (rows != static_cast<double>(sig.frames()) ||
+        !(std::abs(rate - ch.sample_rate) <= 1e-9 * ch.sample_rate)) {
+      throw InputError(fmt::format(
+          "{}: describes {} ({:g} samples at {:g} Hz), not {} ({} samples at {:g} Hz); give the "
+          "manifest `sift simulate` wrote beside this trace, or --rpm-column",
+          path, sift::io::quoted(m.value("trace", std::string("another trace"))), rows, rate, trace,
+          sig.frames(), ch.sample_rate));
+    }
     const auto& track = m.at("rpm_track");
     if (track.contains("column") && track["column"].is_string()) {
       return sift::io::select_channel(sig, track["column"].get<std::string>()).samples;
@@ -125,10 +139,20 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
     throw InputError(
         "--view orders needs the shaft speed: --rpm-column NAME or --rpm-from-manifest");
   }
-  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm);
+  const bool orders_view = a.view == "orders" || (a.view.empty() && !rpm.empty());
+  if (orders_view) {
+    // The rpm x order map, its smoothing, the table and the picture.
+    sift::cli::check_table_memory(
+        static_cast<double>(a.rpm_bins), static_cast<double>(a.order_bins), 4.0,
+        fmt::format("the engine-order map (--rpm-bins {} x --order-bins {})", a.rpm_bins,
+                    a.order_bins),
+        "give fewer --rpm-bins or --order-bins");
+  }
+  // The time view's dense map, its smoothing, the table and the picture.
+  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm, orders_view ? 0.0 : 4.0);
   const sift::io::Provenance prov = sift::cli::provenance(cmd, g);
 
-  if (a.view == "orders" || (a.view.empty() && !rpm.empty())) {
+  if (orders_view) {
     hht::OrderSpectrumOptions oo;
     oo.orders = {0.0, a.order_max, a.order_bins, hht::FrequencyScale::linear};
     oo.rpm_bins = a.rpm_bins;
@@ -187,10 +211,10 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
   sift::cli::add_spectrum_options(cmd, a->spectrum);
   cmd->add_option("--smooth-time", a->smooth_time,
                   "Gaussian smoothing for display, sigma in time steps (rpm bins)")
-      ->check(sift::cli::NonNegativeNumber);
+      ->check(sift::cli::Range(0.0, 100.0));
   cmd->add_option("--smooth-freq", a->smooth_freq,
                   "Gaussian smoothing for display, sigma in frequency (order) bins")
-      ->check(sift::cli::NonNegativeNumber);
+      ->check(sift::cli::Range(0.0, 100.0));
   cmd->add_flag("--rpm-from-manifest", a->rpm_manifest,
                 "The shaft speed from IN.manifest.json (sift simulate) instead of --rpm-column")
       ->excludes("--rpm-column");
@@ -199,11 +223,11 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
                   "a shaft speed is given (--rpm-column, --rpm-from-manifest), time otherwise")
       ->check(sift::cli::IsMember({"time", "orders"}));
   cmd->add_option("--order-max", a->order_max, "Engine-order view: highest order")
-      ->check(sift::cli::PositiveNumber);
+      ->check(sift::cli::PositiveUpTo(1000.0));
   cmd->add_option("--order-bins", a->order_bins, "Engine-order view: order bins")
-      ->check(sift::cli::Range(1, 1 << 20));
+      ->check(sift::cli::Range(std::size_t{1}, sift::cli::kMaxBins));
   cmd->add_option("--rpm-bins", a->rpm_bins, "Engine-order view: rpm bins")
-      ->check(sift::cli::Range(1, 1 << 20));
+      ->check(sift::cli::Range(std::size_t{1}, sift::cli::kMaxBins));
   cmd->add_option("-o,--output", a->output, "spectrum.csv | spectrum.npy");
   sift::cli::add_plot_options(cmd, a->plot);
   cmd->callback([cmd, a, &g] { run(cmd, *a, g); });

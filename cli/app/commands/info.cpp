@@ -106,7 +106,8 @@ void setup(sift::cli::Command& app, sift::cli::Globals&) {
                                  "Describe a signal file: rate, channels, length, "
                                  "format, per-channel min/max/RMS and NaN/Inf counts");
   cmd->add_option("FILE", args->path, "WAV, FLAC, AIFF, RF64, OGG, CSV or NPY file")->required();
-  cmd->add_option("--fs", args->fs, "Sample rate in Hz, for CSV/NPY files without a time axis");
+  cmd->add_option("--fs", args->fs, "Sample rate in Hz, for CSV/NPY files without a time axis")
+      ->check(sift::cli::PositiveUpTo(1e12));
   cmd->add_flag("--json", args->json, "Print the description as JSON");
   cmd->callback([args] { run(*args); });
 }

@@ -51,10 +51,6 @@ sift::io::Table peak_table(const hht::MarginalSpectrum& m, const hht::FrequencyG
 }
 
 void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals& g) {
-  if (a.peaks && (*a.peaks < 1 || *a.peaks > kMaxPeaks)) {
-    throw sift::cli::InputError(
-        fmt::format("--peaks {}: give a number of peaks in [1, {}]", *a.peaks, kMaxPeaks));
-  }
   if (!a.output.empty()) sift::io::check_writable(a.output);
   if (!a.energy.empty()) sift::io::check_writable(a.energy);
   if (!a.energy.empty() && a.spectrum.value != "energy") {
@@ -63,7 +59,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   std::optional<sift::fft::Band> band;
   if (!a.band.empty()) band = sift::cli::parse_band(a.band, "--band");
   const auto [ch, rpm] = sift::cli::load_decomposition_input(a.in, a.emd);
-  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm);
+  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm);  // no dense map
   const auto m = hht::marginal_spectrum(r.spectrum);
   const sift::io::Provenance prov = sift::cli::provenance(cmd, g);
   const std::string value_name = a.spectrum.value;
@@ -113,7 +109,8 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
                   "Write the K largest local maxima instead, K in [1, 1000]: "
                   "rank,freq_hz,<value>,share; freq_hz refined by parabolic interpolation over "
                   "the bin and its two neighbours, share = the bin's value over the sum of all "
-                  "bins; fewer rows when there are fewer maxima");
+                  "bins; fewer rows when there are fewer maxima")
+      ->check(sift::cli::Range(1LL, kMaxPeaks));
   cmd->add_option("-o,--output", a->output, "marginal.csv | marginal.npy (default: stdout)");
   cmd->callback([cmd, a, &g] { run(cmd, *a, g); });
 }

@@ -112,7 +112,7 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
   sift::cli::add_absorber_options(cmd, a->absorber);
   cmd->add_option("--gear", a->gear, "Gear 1..6 or all");
   cmd->add_option("--rpm", a->rpm, "Engine speed at which an rpm-following absorber is tuned")
-      ->check(sift::cli::PositiveNumber);
+      ->check(sift::cli::PositiveUpTo(1e5));
   cmd->add_flag("--shapes", a->shapes, "Print the mode shapes too (always in --json)");
   cmd->add_flag("--json", a->json,
                 "Print JSON: per gear the DOFs and per mode frequency_hz, damping_paper, "

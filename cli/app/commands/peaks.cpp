@@ -13,6 +13,7 @@
 
 #include "app/command.hpp"
 #include "app/option_groups.hpp"
+#include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
 #include "pipeline/fft_settings.hpp"
 #include "pipeline/inputs.hpp"
@@ -55,6 +56,9 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
                      .sample_rate = ch.sample_rate};
   sift::cli::apply_window(a.window, o.window);
   o.validate();
+  sift::cli::check_stft_memory(
+      ch.samples.size(), o, 2.0,
+      fmt::format("--frame {} --hop {} --nfft {}", o.frame_size, o.hop(), o.fft_size()));
   const fft::MagnitudeSpectrogram s = fft::spectrogram(ch.samples, o, fft::SpectrumScaling::peak);
   if (s.frames() == 0)
     throw InputError(fmt::format("{}: {} samples give no frame of {} (--frame)", ch.path,
@@ -81,7 +85,7 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
       "peaks",
       "Dominant frequency per STFT frame (or a continuous ridge): time_s,freq_hz,amplitude");
   auto a = std::make_shared<Args>();
-  sift::cli::add_input_options(cmd, a->in);
+  sift::cli::add_input_options(cmd, a->in, sift::cli::NonFinite::allowed);
   cmd->add_option("-o,--output", a->output, "OUT.csv | OUT.npy | OUT.json")->required();
   cmd->add_option("--band", a->band, "LO:HI in Hz to search, either side may be empty");
   cmd->add_option("--method", a->method,
@@ -89,9 +93,11 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
       ->check(sift::cli::IsMember({"dominant", "ridge"}));
   cmd->add_option("--interp", a->interpolation, "none | parabolic | gaussian | hann")
       ->check(sift::cli::IsMember({"none", "parabolic", "gaussian", "hann"}));
-  cmd->add_option("--frame", a->frame, "Frame length in samples");
+  cmd->add_option("--frame", a->frame, "Frame length in samples")
+      ->check(sift::cli::Range(std::size_t{1}, sift::cli::kMaxLength));
   sift::cli::add_hop_options(cmd, a->hop, "--frame", "frame/4");
-  cmd->add_option("--nfft", a->nfft, "DFT length [2 x frame: halves the interpolation error]");
+  cmd->add_option("--nfft", a->nfft, "DFT length [2 x frame: halves the interpolation error]")
+      ->check(sift::cli::Range(std::size_t{1}, sift::cli::kMaxLength));
   sift::cli::add_window_options(cmd, a->window);
   cmd->add_option("--max-rate", a->max_rate,
                   "ridge: largest |df/dt| followed, Hz/s (0 = one bin per frame)")

@@ -22,6 +22,7 @@
 
 #include "app/command.hpp"
 #include "pipeline/errors.hpp"
+#include "pipeline/figures.hpp"
 #include "sift/io/signal.hpp"
 
 namespace {
@@ -80,6 +81,9 @@ Data load(const std::string& path) {
     throw InputError(fmt::format("{}: sift plot reads .csv or .npy results", path));
   }
   sift::io::Table t = sift::io::read_table(path);  // NaN cells are kept and drawn grey
+  if (t.rows() == 0) {
+    throw InputError(fmt::format("{}: has no samples to plot (the table has no rows)", path));
+  }
   Data d;
   if (t.columns.size() >= 2 || (!t.names.empty() && is_x_name(t.names.front()))) {
     d.x_name = t.names.front();
@@ -281,6 +285,11 @@ void run(const Args& a, const sift::cli::Globals& g) {
   if (a.png.empty() && a.svg.empty()) {
     throw InputError("sift plot: give --png FILE or --svg FILE (or both)");
   }
+  // The outputs before the input: a folder that takes no file, or a picture over the memory
+  // limit at the largest size the defaults may choose (1600 px high for a stack of panels).
+  const double w_max = a.width > 0 ? a.width : 1000.0, h_max = a.height > 0 ? a.height : 1600.0;
+  if (!a.png.empty()) sift::cli::check_picture_output(a.png, w_max, h_max, false);
+  if (!a.svg.empty()) sift::cli::check_picture_output(a.svg, w_max, h_max, true);
   const Data d = load(a.input);
   const plot::Figure fig = build(a, d);
   const int w = a.width > 0 ? a.width : 1000;
@@ -321,7 +330,7 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
       ->capture_default_str();
   cmd->add_option("--db-range", a->db_range,
                   "Show this many dB below the maximum (default: automatic)")
-      ->check(sift::cli::PositiveNumber);
+      ->check(sift::cli::PositiveUpTo(1000.0));
   cmd->add_flag("--log-y,--log-freq", a->log_y, "Logarithmic y axis (frequency on heat maps)");
   cmd->add_option("--xlim", a->xlim, "x range LO:HI (either side may be empty)");
   cmd->add_option("--ylim", a->ylim, "y range LO:HI (either side may be empty)");

@@ -14,6 +14,7 @@
 
 #include "app/command.hpp"
 #include "app/option_groups.hpp"
+#include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
 #include "pipeline/fft_settings.hpp"
 #include "pipeline/inputs.hpp"
@@ -52,6 +53,10 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
     throw InputError(fmt::format("{}: {} samples are fewer than one segment of {} (--segment)",
                                  ch.path, ch.samples.size(), a.segment));
   const fft::SpectrumScaling scaling = fft::parse_spectrum_scaling(a.scaling);
+  // Every segment's periodogram (the median keeps them all) and the average.
+  sift::cli::check_stft_memory(ch.samples.size(), o.framing(), 2.0,
+                               fmt::format("--segment {} --hop {} --nfft {}", a.segment,
+                                           o.framing().hop(), o.framing().fft_size()));
   const fft::AveragedSpectrum p = fft::welch(ch.samples, o, scaling);
   const fft::Band band = sift::cli::parse_band(a.band, "--band");
   const double hi = std::isfinite(band.fmax) ? band.fmax : p.freqs.back();
@@ -76,11 +81,13 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
   auto* cmd = app.add_subcommand(
       "psd", "Welch power spectral density or averaged amplitude spectrum (scipy's defaults)");
   auto a = std::make_shared<Args>();
-  sift::cli::add_input_options(cmd, a->in);
+  sift::cli::add_input_options(cmd, a->in, sift::cli::NonFinite::allowed);
   cmd->add_option("-o,--output", a->output, "OUT.csv | OUT.npy | OUT.json")->required();
-  cmd->add_option("--segment", a->segment, "Segment length in samples (nperseg)");
+  cmd->add_option("--segment", a->segment, "Segment length in samples (nperseg)")
+      ->check(sift::cli::Range(std::size_t{1}, sift::cli::kMaxLength));
   sift::cli::add_hop_options(cmd, a->hop, "--segment", "segment/2");
-  cmd->add_option("--nfft", a->nfft, "DFT length >= segment [segment]");
+  cmd->add_option("--nfft", a->nfft, "DFT length >= segment [segment]")
+      ->check(sift::cli::Range(std::size_t{1}, sift::cli::kMaxLength));
   sift::cli::add_window_options(cmd, a->window);
   cmd->add_option("--detrend", a->detrend, "none | constant")
       ->check(sift::cli::IsMember({"none", "constant"}));

@@ -15,6 +15,7 @@
 
 #include "app/command.hpp"
 #include "app/option_groups.hpp"
+#include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
 #include "pipeline/figures.hpp"
 #include "pipeline/inputs.hpp"
@@ -173,6 +174,13 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
         fmt::format("--duration {} s ends before the last shift ({} s from {} s) is over", duration,
                     shift_len, shift_times.back()));
   }
+  // The solver's output, the channels derived from it and the table written: up to 64 columns
+  // (the traces have 40 to 57) of duration x fs rows, three times.
+  const double rows = std::floor(duration * a.fs) + 1.0;
+  sift::cli::check_table_memory(
+      rows, 64.0, 3.0,
+      fmt::format("--duration {:g} s at --fs {:g} Hz ({:g} rows)", duration, a.fs, rows),
+      "give a shorter --duration or a lower --fs");
 
   sim::Drive drive = dual_clutch::drive(p, rpm.from);
   if (rpm.ramp) {
@@ -299,17 +307,19 @@ void add_scenario(sift::cli::Command* parent, const char* name, const char* help
     cmd->add_option("--gear", a->gear, "Gear 1..6")->check(sift::cli::Range(1, 99));
   }
   if (scenario == "shift") {
-    cmd->add_option("--from", a->from, "Off-going gear");
-    cmd->add_option("--to", a->to, "On-coming gear (the other clutch: odd <-> even)");
+    cmd->add_option("--from", a->from, "Off-going gear")->check(sift::cli::Range(1, 99));
+    cmd->add_option("--to", a->to, "On-coming gear (the other clutch: odd <-> even)")
+        ->check(sift::cli::Range(1, 99));
   }
   if (scenario == "sequence") {
     cmd->add_option("--gears", a->gears, "Gears in order, alternating odd and even");
     cmd->add_option("--interval", a->interval,
-                    "Seconds from one shift's start to the next (default: shift length + 1 s)");
+                    "Seconds from one shift's start to the next (default: shift length + 1 s)")
+        ->check(sift::cli::PositiveUpTo(1e6));
   }
   if (scenario == "shift" || scenario == "sequence") {
     cmd->add_option("--shift-at", a->shift_at, "Start of the (first) shift's torque phase, s")
-        ->check(sift::cli::PositiveNumber);
+        ->check(sift::cli::PositiveUpTo(1e6));
   }
   cmd->add_option("--rpm", a->rpm,
                   scenario == "sweep"
@@ -319,9 +329,9 @@ void add_scenario(sift::cli::Command* parent, const char* name, const char* help
                   scenario == "sweep"    ? "Simulated seconds (default 30)"
                   : scenario == "steady" ? "Simulated seconds (default 2)"
                                          : "Simulated seconds (default: last shift end + 1 s)")
-      ->check(sift::cli::PositiveNumber);
+      ->check(sift::cli::PositiveUpTo(1e6));
   cmd->add_option("--fs", a->fs, "Output sample rate in Hz (dense output, exact grid)")
-      ->check(sift::cli::PositiveNumber);
+      ->check(sift::cli::PositiveUpTo(1e7));
   sift::cli::add_absorber_options(cmd, a->absorber);
   cmd->add_option("--excitation", a->excitation,
                   "Harmonic phase: physical (order x integrated engine angle) or paper-literal "
@@ -331,8 +341,10 @@ void add_scenario(sift::cli::Command* parent, const char* name, const char* help
                   "Road load: balance (holds the mean engine torque, as the paper), eq14 "
                   "(Eq. 14 with the wheel speed) or none")
       ->check(sift::cli::IsMember({"balance", "eq14", "none"}));
-  cmd->add_option("--rtol", a->rtol, "CVODE relative tolerance (default: the library's)");
-  cmd->add_option("--atol", a->atol, "CVODE absolute tolerance (default: the library's)");
+  cmd->add_option("--rtol", a->rtol, "CVODE relative tolerance (default: the library's)")
+      ->check(sift::cli::PositiveUpTo(0.5));
+  cmd->add_option("--atol", a->atol, "CVODE absolute tolerance (default: the library's)")
+      ->check(sift::cli::PositiveUpTo(1e3));
   cmd->add_option("--channels", a->channels,
                   "Comma-separated channels to write (default all: time_s, theta_/omega_/accel_ "
                   "per DOF, relative ones like theta_J2-theta_J1, twist_, torque_, slip_, rpm)");

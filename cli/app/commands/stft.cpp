@@ -18,6 +18,7 @@
 
 #include "app/command.hpp"
 #include "app/option_groups.hpp"
+#include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
 #include "pipeline/fft_settings.hpp"
 #include "pipeline/figures.hpp"
@@ -157,6 +158,10 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
       fft::parse_spectrum_scaling(a.scaling.value_or(a.preset == "scipy" ? "magnitude" : "peak"));
   if (a.complex && (a.db || a.scaling))
     throw InputError("--complex writes the complex STFT (scipy scaling): drop --db/--scaling");
+  // The spectrogram, its magnitudes, the band's cells, the table or matrix written, the picture.
+  sift::cli::check_stft_memory(
+      ch.samples.size(), opts, 5.0,
+      fmt::format("--frame {} --hop {} --nfft {}", opts.frame_size, opts.hop(), opts.fft_size()));
 
   const fft::Spectrogram z = fft::stft(ch.samples, opts);
   export_wisdom_file(a.wisdom);
@@ -268,7 +273,7 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
   auto* cmd = app.add_subcommand(
       "stft", "Short-time Fourier transform: |Z| per frame and bin (docs/conventions-fft.md)");
   auto a = std::make_shared<Args>();
-  sift::cli::add_input_options(cmd, a->in);
+  sift::cli::add_input_options(cmd, a->in, sift::cli::NonFinite::allowed);
   cmd->add_option("-o,--output", a->output, "OUT.csv (time_s,<f0>,<f1>,...) or OUT.npy (+ .json)");
   sift::cli::add_plot_options(cmd, a->plot);
   cmd->add_option("--rpm-column", a->rpm_column,
@@ -276,7 +281,7 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
                   "speed in this column (e.g. rpm of a `sift simulate sweep` trace)");
   cmd->add_option("--orders", a->orders, "Engine-order lines over the Campbell map")
       ->delimiter(',')
-      ->check(sift::cli::PositiveNumber);
+      ->check(sift::cli::PositiveUpTo(1000.0));
   cmd->add_option("--wisdom", a->wisdom,
                   "Plan with FFTW_MEASURE, reading and updating FFTW wisdom in FILE (faster "
                   "repeated runs; results agree to rounding)");
@@ -284,10 +289,11 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
                   "default | scipy (scipy.signal.stft's defaults; magnitudes then equal "
                   "abs(scipy.signal.stft(x, fs, nperseg=FRAME)[2]).T)")
       ->check(sift::cli::IsMember({"default", "scipy"}));
-  cmd->add_option("--frame", a->frame,
-                  "Frame (window) length in samples [default 1024; scipy 256]");
+  cmd->add_option("--frame", a->frame, "Frame (window) length in samples [default 1024; scipy 256]")
+      ->check(sift::cli::Range(std::size_t{1}, sift::cli::kMaxLength));
   sift::cli::add_hop_options(cmd, a->hop, "--frame", "default 256; scipy frame/2");
-  cmd->add_option("--nfft", a->nfft, "DFT length >= frame (zero padding) [default frame]");
+  cmd->add_option("--nfft", a->nfft, "DFT length >= frame (zero padding) [default frame]")
+      ->check(sift::cli::Range(std::size_t{1}, sift::cli::kMaxLength));
   sift::cli::add_window_options(cmd, a->window, true);
   cmd->add_flag("--no-center", a->no_center, "Frames start at sample 0 instead of being centred");
   cmd->add_option("--padding", a->padding, "Centring pad: zeros | reflect [reflect; scipy zeros]")

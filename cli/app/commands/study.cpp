@@ -68,6 +68,7 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
                 "Replace OUTDIR if it exists (only once the new study is complete)");
   cmd->add_flag("--list", a->list, "List the stages and exit");
   cmd->add_option("--threads", a->threads, "Threads for the noise-assisted EMD (0 = all cores)")
+      ->check(sift::cli::Range(0U, 1024U))
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the noise-assisted EMD")->capture_default_str();
   cmd->callback([a, &g] { run(*a, g); });

@@ -14,9 +14,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -24,6 +27,7 @@
 
 #include "sift/io/atomic_file.hpp"
 #include "sift/io/error.hpp"
+#include "sift/io/limits.hpp"
 
 namespace sift::plot {
 namespace {
@@ -39,11 +43,33 @@ struct ContextDeleter {
 using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
 using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
 
-void check_surface(cairo_surface_t* s, const char* what) {
+void check_surface(cairo_surface_t* s, const std::string& what) {
   const cairo_status_t st = cairo_surface_status(s);
   if (st != CAIRO_STATUS_SUCCESS) {
     throw std::runtime_error(fmt::format("plot: {}: {}", what, cairo_status_to_string(st)));
   }
+}
+
+// cairo writes PNG and SVG data through this onto the AtomicFile's stream, so that opening and
+// writing the file fail with the OS's reason (errno) and the path, not "error while writing to
+// output stream".
+struct Sink {
+  std::ofstream* out;
+  int error;  ///< errno of the first failed write
+};
+
+cairo_status_t write_sink(void* closure, const unsigned char* data, unsigned int length) {
+  auto* sink = static_cast<Sink*>(closure);
+  errno = 0;
+  sink->out->write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(length));
+  if (*sink->out) return CAIRO_STATUS_SUCCESS;
+  if (sink->error == 0) sink->error = errno != 0 ? errno : EIO;
+  return CAIRO_STATUS_WRITE_ERROR;
+}
+
+std::string failure(const Sink& sink, cairo_status_t st) {
+  return sink.error != 0 ? std::string(std::strerror(sink.error))
+                         : std::string(cairo_status_to_string(st));
 }
 
 void check_context(cairo_t* cr) {
@@ -1086,8 +1112,10 @@ void draw_figure(cairo_t* cr, const Figure& fig, const FigureLayout& L, double r
         break;
       }
     }
-    draw_colorbar(cr, *L.shared_colorbar, L.shared_color, first->color.map,
-                  colorbar_label(first->color), st, raster_scale);
+    if (first != nullptr) {  // the layout makes a shared bar only for heat maps
+      draw_colorbar(cr, *L.shared_colorbar, L.shared_color, first->color.map,
+                    colorbar_label(first->color), st, raster_scale);
+    }
   }
   check_context(cr);
 }
@@ -1104,29 +1132,49 @@ FigureLayout compute_layout(const Figure& fig, double width, double height) {
   return layout_with(cr.get(), fig, width, height);
 }
 
+double render_bytes(double width, double height, bool svg) noexcept {
+  const double pixels = width * height;
+  // PNG: the image and a heat-map raster as large. SVG: heat-map rasters at twice the
+  // resolution (4x the pixels), then compressed and base64-encoded into the file (about as
+  // much again); the document itself is small.
+  return svg ? 40.0 * pixels : 8.0 * pixels;
+}
+
+void check_render_memory(const std::string& path, double width, double height, bool svg) {
+  io::check_memory(
+      render_bytes(width, height, svg),
+      fmt::format("{}: a {:g} x {:g} {} picture", path, width, height, svg ? "SVG" : "PNG"),
+      "draw it smaller (--width, --height)");
+}
+
 void render_png(const Figure& fig, const std::string& path, int width, int height) {
   const FigureLayout L = compute_layout(fig, width, height);
+  check_render_memory(path, width, height, false);
+  io::AtomicFile out(path);
+  Sink sink{&out.stream(), 0};  // Error naming the path and the reason when it cannot be made
   SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
-  check_surface(surface.get(), "cannot create the image");
+  check_surface(surface.get(),
+                fmt::format("{}: cannot create the {} x {} image", path, width, height));
   {
     ContextPtr cr(cairo_create(surface.get()));
     draw_figure(cr.get(), fig, L, 1.0);
   }
   cairo_surface_flush(surface.get());
-  io::AtomicFile out(path);
-  const cairo_status_t st = cairo_surface_write_to_png(surface.get(), out.temp_path().c_str());
+  const cairo_status_t st = cairo_surface_write_to_png_stream(surface.get(), &write_sink, &sink);
   if (st != CAIRO_STATUS_SUCCESS) {
-    throw io::Error(fmt::format("cannot write {}: {}", path, cairo_status_to_string(st)));
+    throw io::Error(fmt::format("{}: cannot write the PNG: {}", path, failure(sink, st)));
   }
   out.commit();
 }
 
 void render_svg(const Figure& fig, const std::string& path, double width, double height) {
   const FigureLayout L = compute_layout(fig, width, height);
+  check_render_memory(path, width, height, true);
   io::AtomicFile out(path);
+  Sink sink{&out.stream(), 0};
   {
-    SurfacePtr surface(cairo_svg_surface_create(out.temp_path().c_str(), width, height));
-    check_surface(surface.get(), "cannot create the SVG surface");
+    SurfacePtr surface(cairo_svg_surface_create_for_stream(&write_sink, &sink, width, height));
+    check_surface(surface.get(), fmt::format("{}: cannot start the SVG", path));
     cairo_svg_surface_restrict_to_version(surface.get(), CAIRO_SVG_VERSION_1_1);
     {
       ContextPtr cr(cairo_create(surface.get()));
@@ -1135,7 +1183,7 @@ void render_svg(const Figure& fig, const std::string& path, double width, double
     cairo_surface_finish(surface.get());
     const cairo_status_t st = cairo_surface_status(surface.get());
     if (st != CAIRO_STATUS_SUCCESS) {
-      throw io::Error(fmt::format("cannot write {}: {}", path, cairo_status_to_string(st)));
+      throw io::Error(fmt::format("{}: cannot write the SVG: {}", path, failure(sink, st)));
     }
   }
   out.commit();

@@ -60,8 +60,17 @@ struct FigureLayout {
 /// Where everything goes for a figure of width x height device units (validates `fig`).
 [[nodiscard]] FigureLayout compute_layout(const Figure& fig, double width, double height);
 
+/// Bytes rendering a width x height picture takes at most: the image (4 bytes a pixel) and the
+/// heat maps' rasters; SVG rasterises heat maps at twice the resolution and embeds them again
+/// as PNG data.
+[[nodiscard]] double render_bytes(double width, double height, bool svg) noexcept;
+/// Throws io::Error when render_bytes exceeds the memory limit (io::check_memory), naming the
+/// picture's size and `path`.
+void check_render_memory(const std::string& path, double width, double height, bool svg);
+
 /// Renders to PNG, width x height pixels, each in [64, 16384]. Throws std::invalid_argument
-/// for a bad figure or size, Error when the file cannot be written (no folder).
+/// for a bad figure or size, io::Error when the picture would exceed the memory limit or the
+/// file cannot be written (naming the path and the reason).
 void render_png(const Figure& fig, const std::string& path, int width = 1000, int height = 600);
 
 /// Renders to SVG, width x height points, each in [64, 16384]; same errors as render_png.
