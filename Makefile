@@ -5,12 +5,12 @@
 #   make asan   the test suite under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make plain-sundials  the sim tests with SUNDIALS' own kernels (SIFT_CVODE_WORKAROUNDS=OFF)
 #   make tidy   clang-tidy-14 (.clang-tidy) over the library sources; fails on any finding
-#   make format / format-check, make fuzz, make bench, make clean
+#   make format / format-check, make fuzz (the readers and the option parser), make bench, make clean
 # Packages come from .ci/packages.txt (the one list; .ci/run reads it too).
 JOBS ?= $(shell nproc)
 CMAKE_ARGS ?=
 FUZZ_SECONDS ?= 60
-FUZZERS := csv audio npy config
+FUZZERS := csv audio npy config args
 SIFT := build/release/bin/sift
 FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp' 2>/dev/null | grep -v '^tests/include_check/bad_tree/')
 
@@ -75,12 +75,14 @@ format-check:
 fuzz: deps
 	cmake --preset fuzz $(CMAKE_ARGS)
 	cmake --build --preset fuzz -j $(JOBS) --target $(addprefix fuzz_,$(FUZZERS))
-	@# The readers and the configuration reader are fuzzed at once (FUZZ_SECONDS each, side by
-	@# side on the cores: the stage takes FUZZ_SECONDS whatever their number).
+	@# The readers, the configuration reader and the option parser are fuzzed at once
+	@# (FUZZ_SECONDS each, side by side on the cores); a fuzzer with tests/fuzz/NAME.dict gets it
+	@# as its dictionary.
 	@pids=""; for f in $(FUZZERS); do \
 	  work=build/fuzz/corpus-$$f; rm -rf $$work; mkdir -p $$work; \
+	  dict=""; [ -f tests/fuzz/$$f.dict ] && dict=-dict=tests/fuzz/$$f.dict; \
 	  echo "fuzz: $$f for $(FUZZ_SECONDS) s"; \
-	  build/fuzz/tests/fuzz/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
+	  build/fuzz/tests/fuzz/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -timeout=10 $$dict \
 	    -rss_limit_mb=2048 -seed=1 -print_final_stats=1 -artifact_prefix=build/fuzz/ $$work tests/fuzz/corpus/$$f \
 	    2> build/fuzz/fuzz_$$f.log & pids="$$pids $$!"; \
 	done; \

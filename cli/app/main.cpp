@@ -14,7 +14,9 @@
 #include "app/args.hpp"
 #include "app/command.hpp"
 #include "app/interrupt.hpp"
+#include "app/option_groups.hpp"
 #include "pipeline/errors.hpp"
+#include "sift/io/quote.hpp"
 #include "sift/io/transaction.hpp"
 #include "sift/version.hpp"
 
@@ -31,6 +33,14 @@ void keep_freed_memory() noexcept {
   (void)mallopt(M_MMAP_THRESHOLD, 32 << 20);
   (void)mallopt(M_TRIM_THRESHOLD, 256 << 20);
 #endif
+}
+
+/// Prints the one line of a failed run and returns its exit code. The message goes through
+/// io::printable as a last line of defence: whatever text a library echoes (a node name typed
+/// on the command line, a file's bytes) reaches the terminal without control characters.
+int fail(const char* message, int code) {
+  fmt::print(stderr, "sift: {}\n", sift::io::printable(message));
+  return code;
 }
 
 }  // namespace
@@ -58,6 +68,7 @@ int main(int argc, char** argv) {
   app.fallthrough();  // --quiet may come after the command name
 
   Command root{&app};
+  add_memory_limit_option(root);
   for (const auto& c : sorted(command_registry())) c.setup(root, globals);
 
   try {
@@ -67,24 +78,17 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     outputs.commit();
   } catch (const CLI::ParseError& e) {
-    // CLI11's own codes run from 100 upwards; usage errors are 2 here, help/version are 0.
-    const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitUsage;
+    return report_parse_error(app, e);  // help/version: 0; anything else one line and 2
   } catch (const sift::io::Error& e) {  // InputError is one
-    fmt::print(stderr, "sift: {}\n", e.what());
-    return kExitUsage;
+    return fail(e.what(), kExitUsage);
   } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "sift: {}\n", e.what());
-    return kExitUsage;
+    return fail(e.what(), kExitUsage);
   } catch (const ComputeError& e) {
-    fmt::print(stderr, "sift: {}\n", e.what());
-    return kExitCompute;
+    return fail(e.what(), kExitCompute);
   } catch (const std::bad_alloc&) {
-    fmt::print(stderr, "sift: out of memory; try a shorter signal or coarser parameters\n");
-    return kExitCompute;
+    return fail("out of memory; try a shorter signal or coarser parameters", kExitCompute);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "sift: {}\n", e.what());
-    return kExitCompute;
+    return fail(e.what(), kExitCompute);
   }
   return kExitOk;
 }

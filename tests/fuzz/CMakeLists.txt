@@ -1,6 +1,7 @@
-# libFuzzer targets for the readers (clang only: configure with the `fuzz` preset, which
-# instruments everything it builds; `make fuzz` builds only these targets, sift::io and, for
-# fuzz_config, sift::sim).
+# libFuzzer targets for the readers, the powertrain configuration and the option parser (clang
+# only: configure with the `fuzz` preset, which instruments everything it builds; `make fuzz`
+# builds only these targets and what they link: sift::io for the readers, sift::sim for
+# fuzz_config, every library for the parser's command tree).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SIFT_BUILD_FUZZERS needs clang++ (use: cmake --preset fuzz)")
 endif()
@@ -19,3 +20,9 @@ add_executable(fuzz_config fuzz_config.cpp ${PROJECT_SOURCE_DIR}/cli/pipeline/po
 target_include_directories(fuzz_config PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_link_libraries(fuzz_config PRIVATE sift::io sift::sim fmt::fmt nlohmann_json::nlohmann_json)
 target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer)
+
+# The option parser: the program's whole command tree (the commands' objects), parsed with the
+# commands' actions skipped.
+add_executable(fuzz_args fuzz_args.cpp)
+target_link_libraries(fuzz_args PRIVATE sift_commands sift_app)
+target_link_options(fuzz_args PRIVATE -fsanitize=fuzzer)
