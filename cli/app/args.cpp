@@ -146,10 +146,9 @@ CLI::Validator number_check(std::shared_ptr<const detail::DeclaredRange> declare
   if constexpr (std::is_floating_point_v<T>) {
     return {[](std::string& s) { return check_real(s); }, ""};
   } else {
-    return {[declared = std::move(declared)](std::string& s) {
-              return check_integer<T>(s, *declared);
-            },
-            ""};
+    return {
+        [declared = std::move(declared)](std::string& s) { return check_integer<T>(s, *declared); },
+        ""};
   }
 }
 
@@ -498,8 +497,8 @@ ParseOutcome explain(const CLI::App& app, const CLI::ParseError& e) {
   const std::string text = problem(e, app, *chain.back(), command);
   // Usage errors exit with 2 (pipeline/errors.hpp kExitUsage), never CLI11's own 100-127.
   return {.exit_code = 2,
-          .text = io::printable(fmt::format("{}: {}{}", app.get_name(),
-                                            path.empty() ? "" : path + ": ", text)),
+          .text = io::printable(
+              fmt::format("{}: {}{}", app.get_name(), path.empty() ? "" : path + ": ", text)),
           .to_stdout = false};
 }
 

@@ -59,235 +59,27 @@ namespace h = sift::test::hostile;
 
 // ---- Known failures on the current build (issue #15); empty this as the fixes land ----------
 
-// Case name -> what the build of 2026-12-18 (main at 26cb206) does, by the defect classes of the
-// issue. Remove a case here when the fix for it lands; HostileTable.CoversEveryCommand fails on a
-// name that no longer names a case.
+// Case name -> what the build of 2026-12-18 (main after the #15 fixes) still does, by the defect
+// classes of the issue. Remove a case here when the fix for it lands;
+// HostileTable.CoversEveryCommand fails on a name that no longer names a case.
 const std::map<std::string, std::string>& known_failing() {
   static const std::map<std::string, std::string> m = {
-      // 1: signals leave hidden temporaries
-      {"sigterm_stft_leaves_nothing", "exit 143; hidden leftover .big.csv.tmp-PID-0"},
-      {"sigterm_study_leaves_nothing", "exit 143; hidden leftover .out.partial-PID"},
-      // 2: a failed run leaves earlier outputs
-      {"campbell_png_unwritable_after_csv",
-       "exit 2: sift: cannot write pppppppp....png: error while writing to output stream; left "
-       "behind by a failed run: a regular file c.csv"},
-      {"compare_svg_unwritable_after_png",
-       "exit 1: sift: plot: cannot create the SVG surface: error while writing to output stream"},
-      {"dominant_png_unwritable_after_csv",
-       "exit 2: sift: cannot write pppppppp....png: error while writing to output stream; left "
-       "behind by a failed run: a regular file o.csv"},
-      {"emd_png_unwritable_after_csv",
-       "exit 2: sift: cannot write pppppppp....png: error while writing to output stream; left "
-       "behind by a failed run: a regular file o.csv"},
-      {"emd_summary_unwritable_after_csv",
-       "exit 2: sift: ssssssss....json: cannot create a temporary file: File name too long; left "
-       "behind by a failed run: a regular file o.csv"},
-      {"hht_png_unwritable_after_csv",
-       "exit 2: sift: cannot write pppppppp....png: error while writing to output stream; left "
-       "behind by a failed run: a regular file o.csv"},
-      {"marginal_energy_unwritable_after_output",
-       "exit 2: sift: eeeeeeee....csv: cannot create a temporary file: File name too long; left "
-       "behind by a failed run: a regular file m.csv"},
-      {"simulate_png_unwritable_after_trace",
-       "exit 2: sift: cannot write pppppppp....png: error while writing to output stream; left "
-       "behind by a failed run: a regular file t.csv"},
-      {"stft_npy_side_file_is_folder",
-       "exit 2: sift: out.npy.json: is a folder; give a file name; left behind by a failed run: a "
-       "regular file out.npy"},
-      // 3: study into out/, . or an existing empty folder
-      {"study_dot_in_empty_folder",
-       "exit 1: sift: filesystem error: cannot rename: Invalid argument [.../case/] "
-       "[.../case/..old.partial-PID]"},
-      {"study_existing_empty_folder_trailing_slash",
-       "exit 1: sift: filesystem error: cannot rename: Invalid argument [out/] "
-       "[out/..old.partial-PID]"},
-      {"study_trailing_slash",
-       "exit 2: sift: out/: its folder out does not exist; create it first"},
-      // 4: time axes of NPY files and epoch-second CSVs
-      {"info_csv_epoch_time",
-       "exit 2: sift: epoch.csv: line 3: time step 0.000999927521 s differs from the mean step "
-       "0.001000..."},
-      {"info_npy_epoch_time", "exit 0; stdout does not say '1000 Hz'"},
-      {"info_npy_fs_contradicts_time", "exit 0"},
-      {"info_npy_time_nonuniform", "exit 0"},
-      // 5: huge finite samples give inf/NaN with exit 0
-      {"dominant_huge_samples", "exit 0; o.csv: line 74: non-finite value 'inf'"},
-      {"hht_huge_samples",
-       "exit 0: hht: 7 IMFs, 1000 time steps of 1 samples, 256 bins (0 .. 500 Hz); o.csv: line 70: "
-       "non-finite value 'inf'"},
-      {"info_huge_samples",
-       "exit 0; stdout holds a non-finite number: '...5942e+183           inf      0      0\\n..."},
-      {"info_json_huge_samples",
-       "exit 0; stdout: /channel_stats/0/rms is null among numbers (NaN or infinity)"},
-      {"marginal_huge_samples", "exit 0; o.csv: line 39: non-finite value 'inf'"},
-      {"peaks_huge_samples", "exit 0; o.csv: line 21: non-finite value 'inf'"},
-      {"psd_huge_samples", "exit 0; o.csv: line 22: non-finite value 'inf'"},
-      {"stft_huge_samples", "exit 0; o.csv: line 37: non-finite value 'inf'"},
-      // 6: allowed values exhaust memory or time, or never end
-      {"bench_sim_duration_1e9",
-       "exit 2: sift: sim::SolverOptions: (t_end - t_start) * output_rate = 1e+13 must be < 1e9 "
-       "output ..."},
-      {"bench_stft_length_1e12",
-       "exit 1: sift: out of memory; try a shorter signal or coarser parameters"},
-      {"campbell_points_4e9", "killed after 3 s (462 MB)"},
-      {"dominant_stft_frame_16M", "killed after 3 s (443 MB)"},
-      {"emd_ensemble_1e9", "killed after 10 s (10 MB)"},
-      {"emd_fifo_nobody_writes", "killed after 3 s (9 MB)"},
-      {"emd_stop_fixed_1e8", "killed after 10 s (9 MB)"},
-      {"emd_threads_1e5", "exit 2: sift: hht::EnsembleOptions: threads = 100000 not in [0, 4096]"},
-      {"frf_points_4e9", "exit 1: sift: out of memory; try a shorter signal or coarser parameters"},
-      {"hht_bins_1e5", "killed after 10 s (1943 MB)"},
-      {"info_fifo_nobody_writes", "killed after 3 s (8 MB)"},
-      {"info_symlink_to_urandom", "killed after 3 s (293 MB)"},
-      {"info_wav_1024_channels", "killed after 3 s (469 MB)"},
-      {"modes_config_fifo", "killed after 3 s (8 MB)"},
-      {"modes_config_symlink_to_urandom", "killed after 3 s (298 MB)"},
-      {"peaks_nfft_1e9", "exit 1: sift: out of memory; try a shorter signal or coarser parameters"},
-      {"plot_png_16384_square", "killed after 10 s (1036 MB)"},
-      {"simulate_duration_1e9",
-       "exit 2: sift: sim::SolverOptions: (t_end - t_start) * output_rate = 1e+13 must be < 1e9 "
-       "output ..."},
-      {"simulate_fs_1e12",
-       "exit 2: sift: sim::SolverOptions: (t_end - t_start) * output_rate = 1e+12 must be < 1e9 "
-       "output ..."},
-      {"stft_frame_1e8", "killed after 3 s (505 MB)"},
-      {"stft_nfft_1e9", "exit 1: sift: out of memory; try a shorter signal or coarser parameters"},
-      {"stft_png_16384_square", "killed after 10 s (1524 MB)"},
-      {"stft_symlink_to_urandom", "killed after 3 s (280 MB)"},
-      {"stft_wav_1024_channels", "killed after 3 s (467 MB)"},
-      // 7: unsigned options accept negative values
-      {"bench_emd_sizes_negative",
-       "exit 1: sift: cannot create std::vector larger than max_size()"},
-      {"campbell_points_negative", "killed after 10 s (1065 MB)"},
-      {"dominant_max_jump_negative", "exit 0; unexpected new a regular file o.csv"},
-      {"emd_max_imfs_negative",
-       "exit 0: emd: 7 IMFs + residue (few_extrema), 0.001 s; unexpected new a regular file o.csv"},
-      {"emd_seed_negative",
-       "exit 0: emd: 7 IMFs + residue (few_extrema), 0.000 s; unexpected new a regular file o.csv"},
-      {"emd_threads_negative",
-       "exit 0: emd: 7 IMFs + residue (few_extrema), 0.001 s; unexpected new a regular file o.csv"},
-      {"frf_points_negative", "exit 1: sift: cannot create std::vector larger than max_size()"},
-      {"hht_decimate_negative",
-       "exit 0: hht: 7 IMFs, 0 time steps of 18446744073709551615 samples, 256 bins (0 .. 500 Hz); "
-       "unexpected new a regular file o.csv"},
-      {"psd_segment_negative",
-       "exit 2: sift: fft::WelchOptions: segment_size = 18446744073709551488 not in [1, 2^31)"},
-      {"stft_frame_negative",
-       "exit 2: sift: fft::StftOptions: frame_size = 18446744073709551360 not in [1, 2^31)"},
-      {"study_seed_negative", "exit 0; unexpected new a folder out"},
-      // 8: parse errors are not one "sift:" line
-      {"bench_no_subcommand", "exit 2: A subcommand is required"},
-      {"shell_int_range_error", "exit 2: --bins: Value 0 not in range 1 to 1048576"},
-      {"shell_member_error", "exit 2: --average: mode not in {mean,median}"},
-      {"shell_missing_positional", "exit 2: IN is required"},
-      {"shell_missing_required_option", "exit 2: --output is required"},
-      {"shell_no_command", "exit 2: A subcommand is required"},
-      {"shell_not_a_number", "exit 2: Could not convert: --frame = abc"},
-      {"shell_number_overflow", "exit 2: Could not convert: --frame = 1e400"},
-      {"shell_option_without_value", "exit 2: --output: 1 required TEXT missing"},
-      {"shell_range_error_digits",
-       "exit 2: --noise: Value -1e308 not in range 0.000000 to "
-       "1797693134862315708145274237317043567980..."},
-      {"shell_unknown_command", "exit 2: A subcommand is required"},
-      {"shell_unknown_option", "exit 2: The following argument was not expected: --frobnicate"},
-      {"simulate_gear_zero", "exit 2: --gear: Value 0 not in range 1 to 99"},
-      {"simulate_no_scenario", "exit 2: A subcommand is required"},
-      // 9: raw library messages
-      {"emd_allow_nonfinite_nan",
-       "exit 2: sift: hht::emd: x[500] = nan is not finite (the input must be finite)"},
-      {"hht_allow_nonfinite_nan",
-       "exit 2: sift: hht::emd: x[500] = nan is not finite (the input must be finite)"},
-      {"info_dev_zero",
-       "exit 1: sift: filesystem error: cannot get file size: Operation not supported [/dev/zero]"},
-      {"modes_config_not_json",
-       "exit 2: sift: c.json: not valid JSON: [json.exception.parse_error.101] parse error at line "
-       "1, c..."},
-      {"modes_config_number_overflow",
-       "exit 1: sift: [json.exception.out_of_range.406] number overflow parsing '1e999'"},
-      {"stft_svg_unwritable",
-       "exit 1: sift: plot: cannot create the SVG surface: error while writing to output stream"},
-      // 10: terminal injection through error messages
-      {"emd_channel_with_escapes",
-       "exit 2: sift: tone.csv: no channel named '\\x1b[2Jzz'; the channels are: x"},
-      {"info_cell_with_escapes",
-       "exit 2: sift: esc.csv: line 3, column 2 ('x'): '\\x1b]0;pwned\\x07' is not a number"},
-      {"info_header_with_escapes_table",
-       "exit 0; stdout prints the channel name's ESC [2J raw (not in the issue: stdout, not an "
-       "error message)"},
-      {"info_name_with_escapes", "exit 2: sift: a\\x1b[31mred\\x0db.csv: no such file"},
-      {"modes_config_key_with_escapes",
-       "exit 2: sift: c.json: inertias.J\\x1b[31m1: unknown key (expected one of: J1, J2, J3A, "
-       "J3B, J4, ..."},
-      {"stft_window_with_cr",
-       "exit 2: sift: --window: fft::parse_window: name = hann\\x0dX is not one of rectangular, "
-       "hann, ha..."},
-      // 11: an output destroys an input or replaces a FIFO/symlink
-      {"dominant_output_is_input", "exit 0; tone.csv was changed or replaced"},
-      {"emd_output_is_input",
-       "exit 0: emd: 7 IMFs + residue (few_extrema), 0.001 s; tone.csv was changed or replaced"},
-      {"emd_summary_is_input",
-       "exit 0: emd: 7 IMFs + residue (few_extrema), 0.001 s; tone.csv was changed or replaced"},
-      {"emd_two_outputs_one_file",
-       "exit 0: emd: 7 IMFs + residue (few_extrema), 0.001 s; unexpected new a regular file o.csv"},
-      {"hht_output_is_input",
-       "exit 0: hht: 7 IMFs, 1000 time steps of 1 samples, 256 bins (0 .. 500 Hz); tone.csv was "
-       "changed or replaced"},
-      {"marginal_output_is_input", "exit 0; tone.csv was changed or replaced"},
-      {"peaks_output_is_input", "exit 0; tone.csv was changed or replaced"},
-      {"psd_output_is_input", "exit 0; tone.csv was changed or replaced"},
-      {"simulate_output_is_config",
-       "exit 0: sift: 201 rows x 40 channels -> c.csv (+ c.csv.manifest.json); 0 clutch events; "
-       "c.csv was changed or replaced"},
-      {"stft_output_fifo", "exit 0; pipe.csv was a FIFO, now a regular file"},
-      {"stft_output_hard_link_to_input", "exit 0; t2.csv was changed or replaced"},
-      {"stft_output_is_input", "exit 0; tone.csv was changed or replaced"},
-      {"stft_output_same_file_other_spelling", "exit 0; tone.csv was changed or replaced"},
-      {"stft_output_symlink_to_input", "exit 0; l.csv was a symlink, now a regular file"},
-      {"stft_output_symlink_written_through", "exit 0; link.csv was a symlink, now a regular file"},
-      // 12: long names, degenerate configs, foreign manifests, empty plots, bench --json -
-      {"bench_emd_json_stdout", "exit 0; stdout: not valid JSON"},
-      {"frf_config_degenerate_inertia", "exit 0; unexpected new a regular file f.csv"},
-      {"hht_manifest_of_another_trace",
-       "exit 0: hht: 7 IMFs, 1000 time steps of 1 samples, 256 bins (0 .. 500 Hz); unexpected new "
-       "a regular file o.csv"},
-      {"modes_config_degenerate_inertia",
-       "exit 0; stdout holds a non-finite number: '...      0.0000        inf 4244582429403392.."},
-      {"plot_all_nan",
-       "exit 0: sift plot: wrote p.png (1000 x 600); unexpected new a regular file p.png"},
-      {"plot_empty_npy",
-       "exit 0: sift plot: wrote p.png (1000 x 600); unexpected new a regular file p.png"},
-      {"sensitivity_config_degenerate_inertia", "exit 0; unexpected new a regular file s.csv"},
-      {"simulate_config_degenerate_inertia",
-       "exit 1: sift: simulate steady: the solver failed after 0 s of 0.2 s: CV_CONV_FAILURE at t "
-       "= 0 (..."},
-      {"stft_output_name_254",
-       "exit 2: sift: qqqqqqqq....csv: cannot create a temporary file: File name too long"},
-      {"stft_output_name_255",
-       "exit 2: sift: qqqqqqqq....csv: cannot create a temporary file: File name too long"},
-      // not in the issue: library contract messages ("fft::StftOptions: ...") that name no option
-      {"bench_stft_frame_zero", "exit 2: sift: fft::StftOptions: frame_size = 0 not in [1, 2^31)"},
-      {"emd_noise_nan", "exit 2: sift: hht::EnsembleOptions: noise_strength = nan not in [0, inf)"},
-      {"emd_preset_unknown",
-       "exit 2: sift: hht::preset: name = \"frob\" not in {default, rilling, pyemd, libeemd, emd, "
-       "matlab}"},
-      {"emd_stop_sd_negative",
-       "exit 2: sift: hht::SiftingOptions: sifting.sd_threshold = -1 not in (0, inf)"},
-      {"modes_absorber_unknown_node",
-       "exit 2: sift: sim::Network: absorbers[0] (JA): node = 'J99' is not a node"},
-      {"peaks_band_outside",
-       "exit 2: sift: fft::dominant_track: band.fmin = 600 and band.fmax = 900 contain no bin"},
-      {"peaks_frame_zero", "exit 2: sift: fft::StftOptions: frame_size = 0 not in [1, 2^31)"},
-      {"psd_nfft_below_segment",
-       "exit 2: sift: fft::WelchOptions: nfft = 64 not 0 or in [segment_size = 128, 2^31)"},
-      {"psd_segment_zero", "exit 2: sift: fft::WelchOptions: segment_size = 0 not in [1, 2^31)"},
-      {"simulate_atol_nan", "exit 2: sift: sim::SolverOptions: atol = nan not in (0, inf)"},
-      {"simulate_rtol_negative", "exit 2: sift: sim::SolverOptions: rtol = -1 not in (0, 1)"},
-      {"stft_kaiser_beta_nan", "exit 2: sift: fft::WindowSpec: beta = nan not in [0, 100]"},
-      {"stft_nfft_below_frame",
-       "exit 2: sift: fft::StftOptions: nfft = 64 not 0 or in [frame_size = 128, 2^31)"},
-      {"stft_window_unknown",
-       "exit 2: sift: --window: fft::parse_window: name = frob is not one of rectangular, hann, "
-       "hamming..."},
+      // Library contract messages reach the user with the C++ name of the parameter
+      // ("fft::StftOptions: nfft = 64 ...") instead of the option (--nfft): one line, exit 2,
+      // but not in the user's words.
+      {"emd_preset_unknown", "exit 2: hht::preset: name = \"frob\" not in {...}"},
+      {"emd_stop_sd_negative", "exit 2: hht::SiftingOptions: sifting.sd_threshold = -1 ..."},
+      {"modes_absorber_unknown_node", "exit 2: sim::Network: absorbers[0] (JA): node = 'J99' ..."},
+      {"peaks_band_outside", "exit 2: fft::dominant_track: band.fmin = 600 ... contain no bin"},
+      {"psd_nfft_below_segment", "exit 2: fft::WelchOptions: nfft = 64 not 0 or in [...]"},
+      {"stft_nfft_below_frame", "exit 2: fft::StftOptions: nfft = 64 not 0 or in [...]"},
+      {"stft_window_unknown", "exit 2: --window: fft::parse_window: name = frob is not one of"},
+      {"stft_window_with_cr", "exit 2: --window: fft::parse_window: name = hann\\rX ..."},
+      // Allowed, but slow: a 16384 x 16384 picture (1.1 GB, under the 4 GB limit) takes more
+      // than the 10 s budget to draw; a 2^24 frame on a 1 s signal more than 3 s.
+      {"plot_png_16384_square", "killed after 10 s while drawing"},
+      {"stft_png_16384_square", "killed after 10 s while drawing"},
+      {"dominant_stft_frame_16M", "killed after 3 s (the frame is far longer than the signal)"},
   };
   return m;
 }

@@ -25,7 +25,9 @@ TEST(Printable, EscapesControlBytesAndKeepsUtf8) {
   EXPECT_EQ(printable("\xff\xc3"), "\\xff\\xc3");           // invalid and truncated sequences
   EXPECT_EQ(printable("\xc0\xaf"), "\\xc0\\xaf");           // overlong '/'
   EXPECT_EQ(printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a UTF-16 surrogate
-  EXPECT_EQ(printable("\xc2\x9b" "2J \xc2\xa0"), "\\xc2\\x9b2J \xc2\xa0");  // C1 CSI; NBSP passes
+  EXPECT_EQ(printable("\xc2\x9b"
+                      "2J \xc2\xa0"),
+            "\\xc2\\x9b2J \xc2\xa0");  // C1 CSI; NBSP passes
   // The output never holds a byte below 0x20: nothing a terminal interprets.
   std::string all;
   for (int c = 0; c < 256; ++c) all += static_cast<char>(c);

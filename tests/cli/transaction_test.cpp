@@ -3,6 +3,8 @@
 // before commit, a failed commit restores what it moved), the targets a user can name
 // (symbolic links, FIFOs, /dev/null, a file the run reads, a 254-byte name), and the program
 // interrupted by SIGINT or SIGTERM, which must leave the folder as it found it.
+#include "sift/io/transaction.hpp"
+
 #include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -21,7 +23,6 @@
 #include "run_sift.hpp"
 #include "sift/io/atomic_file.hpp"
 #include "sift/io/error.hpp"
-#include "sift/io/transaction.hpp"
 
 namespace {
 
@@ -297,8 +298,8 @@ TEST(Interrupt, SigintDuringASimulationLeavesNothing) {
   std::ofstream(d / "keep.csv") << "old";
   // A 600 s sweep takes seconds (5 s here); the signal comes while it integrates.
   const int status = interrupted_run(
-      d.path(), {"simulate", "sweep", "--duration", "600", "--fs", "1000", "-o", "keep.csv"}, SIGINT,
-      std::chrono::milliseconds(700));
+      d.path(), {"simulate", "sweep", "--duration", "600", "--fs", "1000", "-o", "keep.csv"},
+      SIGINT, std::chrono::milliseconds(700));
   ASSERT_TRUE(WIFSIGNALED(status)) << "exited normally with " << WEXITSTATUS(status);
   EXPECT_EQ(WTERMSIG(status), SIGINT);
   EXPECT_EQ(entries(d.path()), (std::set<std::string>{"keep.csv"}));

@@ -100,6 +100,12 @@ Data load(const std::string& path) {
   }
   if (d.columns.empty())
     throw InputError(fmt::format("{}: only an x column, nothing to draw", path));
+  const bool any_value = std::any_of(d.columns.begin(), d.columns.end(), [](const auto& c) {
+    return std::any_of(c.begin(), c.end(), [](double v) { return std::isfinite(v); });
+  });
+  if (!any_value) {
+    throw InputError(fmt::format("{}: every value is NaN or infinite; nothing to draw", path));
+  }
   return d;
 }
 

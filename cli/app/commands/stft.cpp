@@ -241,7 +241,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
       for (std::size_t c = 0; c < bins * per_bin; ++c)
         mat(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) =
             cells[k * bins * per_bin + c];
-    sift::io::write_npy(a.output, mat);
+    sift::io::write_npy(a.output, mat, /*nan_is_missing=*/a.in.allow_nonfinite);
     sift::io::write_json(
         a.output + ".json",
         {{"layout", a.complex ? "frames x (2 bins): re, im of each bin in turn" : "frames x bins"},
@@ -266,6 +266,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
       for (std::size_t k = 0; k < frames; ++k) col[k] = cells[(k * bins + b) * per_bin + c];
       t.columns.push_back(std::move(col));
     }
+  t.nan_is_missing = a.in.allow_nonfinite;  // NaN samples, let through, give NaN cells
   sift::io::write_csv(a.output, t, prov);
 }
 

@@ -11,6 +11,7 @@
 #include "sift/io/limits.hpp"
 #include "sift/io/quote.hpp"
 #include "sift/io/signal.hpp"
+#include "sift/io/transaction.hpp"
 
 namespace sift::io {
 namespace {
@@ -120,6 +121,7 @@ json parse_json(std::string_view text, const std::string& name) {
 }
 
 json read_json_file(const std::string& path) {
+  note_input(path);  // a configuration or manifest read here is never overwritten by an output
   const std::string text = read_text_file(path);
   check_memory(64.0 * static_cast<double>(text.size()), printable(path),
                "a JSON document takes up to ~64 bytes of memory per byte of text");

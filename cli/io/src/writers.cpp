@@ -106,8 +106,9 @@ void write_npy_to(AtomicFile& f, const double* data, std::size_t rows, std::size
 
 }  // namespace
 
-void write_npy(const std::string& path, const Eigen::MatrixXd& m) {
-  if (!m.allFinite()) {
+void write_npy(const std::string& path, const Eigen::MatrixXd& m, bool nan_is_missing) {
+  const bool bad = nan_is_missing ? m.array().isInf().any() : !m.allFinite();
+  if (bad) {
     throw std::runtime_error(fmt::format(
         "{}: the result holds non-finite numbers: the computation overflowed or failed; "
         "nothing was written",

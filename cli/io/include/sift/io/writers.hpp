@@ -29,10 +29,10 @@ enum class AudioEncoding { float32, pcm24 };
 /// CSV: '#'-prefixed provenance lines, a header row of names, then the rows. Numbers are
 /// written with 17 significant digits (round-trip exact).
 void write_csv(const std::string& path, const Table& t, const Provenance& p);
-/// NPY 1.0 of a rows x cols matrix, little-endian '<f8'; refuses (std::runtime_error) a
-/// matrix that is not all finite. Eigen matrices are column-major, so
+/// NPY 1.0 of a rows x cols matrix, little-endian '<f8'; refuses (std::runtime_error) ±Inf,
+/// and NaN unless `nan_is_missing`. Eigen matrices are column-major, so
 /// they are written with fortran_order True and no copy.
-void write_npy(const std::string& path, const Eigen::MatrixXd& m);
+void write_npy(const std::string& path, const Eigen::MatrixXd& m, bool nan_is_missing = false);
 /// A Table as an NPY matrix (rows x columns) plus `<path>.json` holding the column names,
 /// the sample rate (when > 0) and the provenance. `read_npy` reads both back.
 void write_npy_table(const std::string& path, const Table& t, const Provenance& p,
