@@ -23,8 +23,10 @@
 // a build that renames its outputs into place would replace, as root, by a regular file: they run
 // only with SIFT_HOSTILE_DEVNULL=1 (and put /dev/null back with mknod if it was replaced). Cases
 // that could exhaust memory if their defect came back ("heavy") need RLIMIT_AS and are skipped
-// under the sanitizers, where the time budgets are 5x. SIFT_HOSTILE_VERBOSE=1 prints every case's
-// exit code, time, peak memory and stderr.
+// under the sanitizers, where the time budgets are 5x, and so are the input checks every analysis
+// command shares, but for stft and emd (every run costs a second there); there the skipped cases,
+// and the known failures, are not instantiated at all. SIFT_HOSTILE_VERBOSE=1
+// prints every case's exit code, time, peak memory and stderr.
 #include "hostile.hpp"
 
 #include <gtest/gtest.h>
@@ -435,7 +437,10 @@ struct Case {
   h::Limits limits;
   long max_rss_mb = 1024;
   bool heavy = false;  ///< may exhaust memory if defective: needs RLIMIT_AS
-  bool bare = false;   ///< the folder starts empty
+  /// Takes the same path through the reader as a case of stft and emd: skipped under the
+  /// sanitizers, where every run costs a second (the suite would double the ASan stage of CI).
+  bool shared_path = false;
+  bool bare = false;  ///< the folder starts empty
   bool json_stdout = false;
   bool nan_ok = false;  ///< NaN (never infinity) is a documented "no value" in this output
   std::string gate;     ///< environment variable that must be 1 for the case to run
@@ -611,6 +616,17 @@ void add_analysis_cases(std::vector<Case>& v) {
     // dominant: "steps with nothing in --band have freq_hz = nan" (its documentation).
     if (n == "dominant") {
       for (std::size_t i = first; i < v.size(); ++i) v[i].nan_ok = true;
+    }
+    // The input and output checks all commands share, once under the sanitizers; the short,
+    // degenerate and huge signals reach each command's own code and always run.
+    static const std::set<std::string> shared = {
+        "ok_npy_fs",  "missing_file",   "folder_as_file",  "empty_file",
+        "fs_missing", "fs_zero",        "fs_negative",     "fs_contradicts",
+        "nan_sample", "channel_absurd", "output_is_input", "output_folder_missing"};
+    if (n != "stft" && n != "emd") {
+      for (std::size_t i = first; i < v.size(); ++i) {
+        v[i].shared_path = shared.count(v[i].name.substr(n.size() + 1)) != 0;
+      }
     }
   }
   v.push_back(C(kReg, "stft_inf_sample", {"stft", "inf.csv", "-o", "o.csv"}).fails({"inf.csv"}));
@@ -1634,6 +1650,9 @@ TEST_P(Hostile, Case) {
     GTEST_SKIP() << "runs only with " << c.gate << "=1";
   }
   if (c.heavy && h::kSanitized) GTEST_SKIP() << "needs RLIMIT_AS, not available under ASan";
+  if (c.shared_path && h::kSanitized) {
+    GTEST_SKIP() << "the same reader path as stft/emd, run once under the sanitizers";
+  }
   sift::test::TempDir root;
   const fs::path dir = root.path() / "case";
   const fs::path io = root.path() / "io";
@@ -1662,7 +1681,18 @@ TEST_P(Hostile, Case) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Issue15, Hostile, testing::ValuesIn(all_cases()),
+// Under the sanitizers the cases skipped there are not even instantiated: each ctest test starts
+// an instrumented cli_tests, half a second of CPU for nothing.
+std::vector<Case> instantiated_cases() {
+  std::vector<Case> v;
+  for (const auto& c : all_cases()) {
+    const bool known = known_failing().count(c.name) != 0 && !env_is_1("SIFT_HOSTILE_ALL");
+    if (!h::kSanitized || !(c.heavy || c.shared_path || known || !c.gate.empty())) v.push_back(c);
+  }
+  return v;
+}
+
+INSTANTIATE_TEST_SUITE_P(Issue15, Hostile, testing::ValuesIn(instantiated_cases()),
                          [](const testing::TestParamInfo<Case>& p) { return p.param.name; });
 
 // The table itself: enough cases, unique names, every command, no stale known failure.
@@ -1693,7 +1723,11 @@ TEST(HostileTable, CoversEveryCommand) {
     klass[c.klass].first++;
     klass[c.klass].second += known;
   }
-  std::printf("%zu cases, %zu known to fail\n", cases.size(), known_failing().size());
+  const auto sanitizer_skips = std::count_if(cases.begin(), cases.end(), [](const Case& c) {
+    return (c.heavy || c.shared_path) && known_failing().count(c.name) == 0;
+  });
+  std::printf("%zu cases, %zu known to fail, %td more skipped under the sanitizers\n", cases.size(),
+              known_failing().size(), sanitizer_skips);
   for (const auto* table : {&command, &klass}) {
     for (const auto& [key, n] : *table)
       std::printf("  %-12s %3d cases, %3d known to fail\n", key.c_str(), n.first, n.second);
