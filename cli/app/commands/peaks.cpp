@@ -77,6 +77,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   if (ch.start_time) {
     for (double& v : t.columns[0]) v += *ch.start_time;
   }
+  t.nan_is_missing = a.in.allow_nonfinite;  // NaN samples, let through, give NaN cells
   sift::io::write_table(a.output, t, sift::cli::provenance(cmd, g));
 }
 

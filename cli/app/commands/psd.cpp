@@ -74,6 +74,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   if (t.rows() == 0) throw InputError(fmt::format("--band {}: no frequency bin inside", a.band));
   sift::io::Provenance prov = sift::cli::provenance(cmd, g);
   prov.parameters.emplace_back("segments_averaged", std::to_string(p.segments));
+  t.nan_is_missing = a.in.allow_nonfinite;  // NaN samples, let through, give NaN cells
   sift::io::write_table(a.output, t, prov);
 }
 
