@@ -236,6 +236,14 @@ TEST(ParseErrors, AreOneLineNamingTheCommand) {
        "100000]"},
       {{"stft", "x.wav", "--db=maybe"}, "sift: stft: --db:"},
       {{"frobnicate\x1b[2J"}, "sift: frobnicate\\x1b[2J: unknown command"},
+      {{"stft", "x.wav", "-o", "a.csv", "-o", "b.csv"},
+       "sift: stft: --output: given more than once; give it once"},
+      {{"emd", "x.wav", "--threads", "1e30"},
+       "sift: emd: --threads: 1e30 is out of range; give a whole number in [0, 1024]"},
+      {{"emd", "x.wav", "--seed", "1e30"},
+       "sift: emd: --seed: 1e30 is out of range; give a whole number >= 0, at most "
+       "18446744073709551615"},
+      {{"stft", "x.wav", "--fmax", "1e400"}, "sift: stft: --fmax: '1e400' is beyond the range"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.line);
