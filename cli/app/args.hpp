@@ -28,7 +28,7 @@ namespace sift::cli {
 // messages that name the option, echo the value and say what to give instead:
 //   --seed: -1 is negative; give a whole number >= 0
 //   --frame: 'abc' is not a number
-//   --width: 5 is out of range; give a whole number in [64, 16384]
+//   --width: 5 is out of range; give a whole number in [64, 8192]
 // Numbers are decimal; whole-number options also take exponents that give a whole number
 // (--ensemble 1e4); NaN and infinities are refused everywhere. The value is stored as the
 // number it means, so the provenance header reads "10000" for "1e4".

@@ -5,6 +5,7 @@
 
 #include "pipeline/budget.hpp"
 #include "sift/io/limits.hpp"
+#include "sift/plot/render.hpp"
 
 namespace sift::cli {
 
@@ -112,8 +113,10 @@ void add_hop_options(Command* cmd, HopArgs& a, const std::string& frame_flag,
 void add_plot_options(Command* cmd, PlotArgs& a) {
   cmd->add_option("--png", a.png, "Also draw the result as a PNG picture");
   cmd->add_option("--svg", a.svg, "Also draw the result as an SVG picture");
-  cmd->add_option("--width", a.width, "Picture width in pixels")->check(Range(64, 16384));
-  cmd->add_option("--height", a.height, "Picture height in pixels")->check(Range(64, 16384));
+  cmd->add_option("--width", a.width, "Picture width in pixels")
+      ->check(Range(plot::kMinPictureSide, plot::kMaxPictureSide));
+  cmd->add_option("--height", a.height, "Picture height in pixels")
+      ->check(Range(plot::kMinPictureSide, plot::kMaxPictureSide));
   cmd->add_option("--cmap", a.cmap, "Colour map: viridis, magma or grey");
   cmd->add_option("--db-range", a.db_range,
                   "Colour range in dB below the maximum (default: automatic)")

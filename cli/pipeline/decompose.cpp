@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "pipeline/decompose.hpp"
 
-#include <fmt/core.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +14,7 @@
 #include "sift/hht/emd.hpp"
 #include "sift/hht/presets.hpp"
 #include "sift/io/progress.hpp"
+#include "sift/io/quote.hpp"
 
 namespace sift::cli {
 namespace {
@@ -47,6 +48,18 @@ void apply_stop_rule(const std::string& spec, hht::SiftingOptions& s) {
     throw InputError(fmt::format(
         "--stop '{}': {} siftings is more than the {} an IMF may take; give {}:N with N <= {}",
         spec, v[0], kMaxSiftings, kind, kMaxSiftings));
+  }
+  // The rules' ranges, in the option's words (the library's own check names its fields).
+  const auto refuse = [&](const std::string& what) {
+    return InputError(fmt::format("--stop '{}': {}", spec, what));
+  };
+  if ((kind == "pyemd" || kind == "sd") && v.size() == 1 && !(v[0] > 0.0)) {
+    throw refuse("the threshold must be above 0 (sd:0.2 is usual)");
+  }
+  if (kind == "rilling" && v.size() == 3) {
+    if (!(v[0] > 0.0)) throw refuse("THETA1 must be above 0 (emd.m's is rilling:0.05,0.5,0.05)");
+    if (!(v[1] >= v[0])) throw refuse("THETA2 must be at least THETA1");
+    if (!(v[2] >= 0.0 && v[2] <= 1.0)) throw refuse("ALPHA must be in [0, 1]");
   }
   if (kind == "fixed" && whole) {
     s.rule = hht::StopRule::fixed;
@@ -88,6 +101,11 @@ E pick(const std::string& option, const std::string& value,
 }  // namespace
 
 hht::EmdOptions emd_options(const EmdArgs& a) {
+  const auto known = hht::preset_names();
+  if (std::find(known.begin(), known.end(), a.preset) == known.end()) {
+    throw InputError(fmt::format("--preset {}: not a preset; use one of {}", io::quoted(a.preset),
+                                 fmt::join(known, ", ")));
+  }
   hht::EmdOptions eo = hht::preset(a.preset);
   if (a.max_imfs) eo.max_imfs = *a.max_imfs;
   if (a.max_siftings) eo.sifting.max_siftings = *a.max_siftings;

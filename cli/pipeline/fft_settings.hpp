@@ -21,6 +21,12 @@ struct WindowArgs {
 /// Overrides the fields of `w` that the options give; InputError for an unknown window.
 void apply_window(const WindowArgs& a, fft::WindowSpec& w);
 
+/// InputError unless `nfft` is 0 (the frame's length) or at least `frame` (given as `frame_flag`).
+void check_nfft(std::size_t nfft, std::size_t frame, const std::string& frame_flag);
+/// InputError when a frame of `frame` samples is longer than the `samples` of `input`.
+void check_frame(std::size_t frame, std::size_t samples, const std::string& frame_flag,
+                 const std::string& input);
+
 /// --hop or --overlap (one of them).
 struct HopArgs {
   std::optional<std::size_t> hop, overlap;

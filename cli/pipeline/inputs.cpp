@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "pipeline/inputs.hpp"
 
-#include <fmt/core.h>
+#include <fmt/format.h>
 
 #include <charconv>
 #include <cmath>
 
 #include "pipeline/errors.hpp"
+#include "sift/io/quote.hpp"
 
 namespace sift::cli {
 
@@ -15,6 +16,19 @@ io::Channel load_input(const InputArgs& args) {
   ro.sample_rate = args.sample_rate;
   ro.allow_nonfinite = args.allow_nonfinite;
   return io::select_channel(io::read_signal(args.path, ro), args.channel);
+}
+
+void check_band_bins(const fft::Band& band, std::span<const double> freqs,
+                     const std::string& option, const std::string& text) {
+  for (const double f : freqs) {
+    if (f >= band.fmin && f <= band.fmax) return;
+  }
+  const double top = freqs.empty() ? 0.0 : freqs.back();
+  const double step = freqs.size() > 1 ? freqs[1] - freqs[0] : 0.0;
+  throw InputError(
+      fmt::format("{} {}: no frequency bin in that band (bins are {:.6g} Hz apart, "
+                  "0 to {:.6g} Hz, the Nyquist frequency)",
+                  option, io::quoted(text), step, top));
 }
 
 fft::Band parse_band(const std::string& text, const std::string& option) {

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,6 +33,11 @@ struct InputArgs {
 /// 0, an empty HI (or 0) no upper limit (fmax = inf). Throws InputError naming the option when
 /// malformed or LO >= HI.
 [[nodiscard]] fft::Band parse_band(const std::string& text, const std::string& option);
+
+/// InputError naming `option` (given as `text`) when no frequency of `freqs` (a spectrum's bins,
+/// ascending) lies inside `band`.
+void check_band_bins(const fft::Band& band, std::span<const double> freqs,
+                     const std::string& option, const std::string& text);
 
 /// One item of a comma-separated list of numbers: its text and value.
 struct ListedNumber {

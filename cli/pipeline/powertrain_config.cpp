@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "pipeline/powertrain_config.hpp"
 
-#include <fmt/core.h>
+#include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "pipeline/errors.hpp"
 #include "sift/io/json.hpp"
@@ -465,7 +467,18 @@ void apply_absorber(const AbsorberArgs& args, dual_clutch::Parameters& p, double
     a.node.clear();
     return;
   }
-  if (!args.node.empty()) a.node = args.node;
+  if (!args.node.empty()) {
+    // The node must be one of the model's: checked here, in the option's words.
+    dual_clutch::Parameters bare = p;
+    bare.absorber.node.clear();
+    std::vector<std::string> names;
+    for (const auto& n : dual_clutch::gear_network(bare, 1).nodes) names.push_back(n.name);
+    if (std::find(names.begin(), names.end(), args.node) == names.end()) {
+      throw InputError(fmt::format("--absorber {}: not a node of the powertrain; use one of {}",
+                                   io::quoted(args.node), fmt::join(names, ", ")));
+    }
+    a.node = args.node;
+  }
   if (a.node.empty() && (!args.scheme.empty() || args.order > 0.0 || args.frequency > 0.0)) {
     throw InputError(
         "--scheme/--order/--freq need --absorber NODE (or an absorber node in the "
@@ -501,6 +514,10 @@ RpmRange parse_rpm(const std::string& text, const std::string& option) {
           fmt::format("{} '{}': '{}' is not a speed in rpm (> 0); write R or "
                       "FROM:TO, e.g. 1500:4500",
                       option, text, s));
+    }
+    if (v > kMaxRpm) {
+      throw InputError(fmt::format("{} '{}': {} rpm is above the {:g} rpm a simulation may take",
+                                   option, text, s, kMaxRpm));
     }
     return v;
   };

@@ -75,7 +75,10 @@ struct AbsorberArgs {
 void apply_absorber(const AbsorberArgs& args, sim::dual_clutch::Parameters& p, double rpm_low = 0.0,
                     double rpm_high = 0.0);
 
-/// An engine speed option: "R" (constant, ramp false) or "FROM:TO" in rpm, each > 0.
+/// The highest engine speed an option may give, rpm (order 4 at 1e5 rpm is 6.7 kHz).
+inline constexpr double kMaxRpm = 1e5;
+
+/// An engine speed option: "R" (constant, ramp false) or "FROM:TO" in rpm, each in (0, kMaxRpm].
 struct RpmRange {
   double from = 0.0, to = 0.0;
   bool ramp = false;

@@ -158,7 +158,7 @@ TEST(SiftEmd, BadOptionsExitWithTwo) {
     args.insert(args.end(), bad.begin(), bad.end());
     const auto r = run_sift(args);
     EXPECT_EQ(r.exit_code, 2) << bad[0] << " " << bad[1];
-    EXPECT_THAT(r.err, HasSubstr(bad[0] == "--preset" ? "name" : bad[0]));
+    EXPECT_THAT(r.err, HasSubstr(bad[0]));  // the option, in the user's words
   }
 }
 

@@ -61,28 +61,11 @@ namespace h = sift::test::hostile;
 
 // ---- Known failures on the current build (issue #15); empty this as the fixes land ----------
 
-// Case name -> what the build of 2026-12-18 (main after the #15 fixes) still does, by the defect
-// classes of the issue. Remove a case here when the fix for it lands;
+// Case name -> what the current build still does wrong, by the defect classes of the issue. Empty
+// since 2026-12-25; add a case here (with what the build does) only while its fix is under way.
 // HostileTable.CoversEveryCommand fails on a name that no longer names a case.
 const std::map<std::string, std::string>& known_failing() {
-  static const std::map<std::string, std::string> m = {
-      // Library contract messages reach the user with the C++ name of the parameter
-      // ("fft::StftOptions: nfft = 64 ...") instead of the option (--nfft): one line, exit 2,
-      // but not in the user's words.
-      {"emd_preset_unknown", "exit 2: hht::preset: name = \"frob\" not in {...}"},
-      {"emd_stop_sd_negative", "exit 2: hht::SiftingOptions: sifting.sd_threshold = -1 ..."},
-      {"modes_absorber_unknown_node", "exit 2: sim::Network: absorbers[0] (JA): node = 'J99' ..."},
-      {"peaks_band_outside", "exit 2: fft::dominant_track: band.fmin = 600 ... contain no bin"},
-      {"psd_nfft_below_segment", "exit 2: fft::WelchOptions: nfft = 64 not 0 or in [...]"},
-      {"stft_nfft_below_frame", "exit 2: fft::StftOptions: nfft = 64 not 0 or in [...]"},
-      {"stft_window_unknown", "exit 2: --window: fft::parse_window: name = frob is not one of"},
-      {"stft_window_with_cr", "exit 2: --window: fft::parse_window: name = hann\\rX ..."},
-      // Allowed, but slow: a 16384 x 16384 picture (1.1 GB, under the 4 GB limit) takes more
-      // than the 10 s budget to draw; a 2^24 frame on a 1 s signal more than 3 s.
-      {"plot_png_16384_square", "killed after 10 s while drawing"},
-      {"stft_png_16384_square", "killed after 10 s while drawing"},
-      {"dominant_stft_frame_16M", "killed after 3 s (the frame is far longer than the signal)"},
-  };
+  static const std::map<std::string, std::string> m = {};
   return m;
 }
 
@@ -653,6 +636,12 @@ void add_stft_psd_peaks_cases(std::vector<Case>& v) {
   v.push_back(
       C(kReg, "stft_window_unknown", {"stft", "tone.csv", "--window", "frob", "-o", "o.csv"})
           .fails({"frob"}));
+  v.push_back(C("d6", "stft_frame_longer_than_signal",
+                {"stft", "tone.csv", "--frame", "4096", "-o", "o.csv"})
+                  .fails({"--frame", "tone.csv"}));
+  v.push_back(C("d6", "plot_png_above_largest_side",
+                {"stft", "tone.csv", "--png", "o.png", "--width", "8193"})
+                  .fails({"--width"}));
   v.push_back(C(kReg, "stft_kaiser_beta_nan",
                 {"stft", "tone.csv", "--window", "kaiser", "--beta", "nan", "-o", "o.csv"})
                   .fails({"--beta"}));
@@ -773,6 +762,9 @@ void add_emd_family_cases(std::vector<Case>& v) {
                   .fails({"frob"}));
   v.push_back(C(kReg, "emd_stop_garbage", {"emd", "tone.csv", "--stop", "frob:1", "-o", "o.csv"})
                   .fails({"--stop", "frob"}));
+  v.push_back(C(kReg, "emd_stop_rilling_reversed",
+                {"emd", "tone.csv", "--stop", "rilling:0.5,0.05,0.05", "-o", "o.csv"})
+                  .fails({"--stop", "THETA2"}));
   v.push_back(C(kReg, "emd_stop_sd_negative", {"emd", "tone.csv", "--stop", "sd:-1", "-o", "o.csv"})
                   .fails({"--stop", "sd"}));
   v.push_back(C(kReg, "emd_spline_unknown", {"emd", "tone.csv", "--spline", "frob", "-o", "o.csv"})
@@ -1095,6 +1087,10 @@ void add_simulate_cases(std::vector<Case>& v) {
       C(kReg, "simulate_rpm_negative", steady({"--rpm", "-1000", "-o", "t.csv"})).fails({"--rpm"}));
   v.push_back(
       C(kReg, "simulate_rpm_garbage", steady({"--rpm", "fast", "-o", "t.csv"})).fails({"--rpm"}));
+  v.push_back(C("d6", "simulate_rpm_absurd", steady({"--rpm", "1e12", "-o", "t.csv"}))
+                  .fails({"--rpm", "1e12"}));
+  v.push_back(C("d6", "campbell_rpm_absurd", {"campbell", "--rpm", "1500:1e9", "-o", "c.csv"})
+                  .fails({"--rpm"}));
   v.push_back(C(kReg, "simulate_channels_unknown", steady({"--channels", "frob", "-o", "t.csv"}))
                   .fails({"frob"}));
   v.push_back(

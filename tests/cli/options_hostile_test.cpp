@@ -118,8 +118,8 @@ TEST(OptionBounds, MemoryEstimatesRefuseBeforeAllocating) {
                                "1e5", "--max-memory", "100M", "-o", d / "i.csv"}),
                      "--method ceemdan --ensemble 100000");
   expect_usage_error(run_sift({"stft", in, "--fs", "1000", "--svg", d / "big.svg", "--width",
-                               "16384", "--height", "16384"}),
-                     "a 16384 x 16384 SVG picture needs about 10.7 GB");
+                               "8192", "--height", "8192", "--max-memory", "1G"}),
+                     "a 8192 x 8192 SVG picture needs about 2.7 GB");
   expect_usage_error(
       run_sift({"simulate", "sweep", "--duration", "1e5", "--fs", "1e6", "-o", d / "s.npy"}),
       "--duration 100000 s at --fs 1e+06 Hz");
@@ -161,7 +161,7 @@ TEST(OptionBounds, FixedBoundsNameTheOptionAndTheRange) {
       {{"dominant", in, "--fs", "1000", "--tracks", "1001", "-o", d / "t.csv"}, "--tracks"},
       {{"marginal", in, "--fs", "1000", "--peaks", "0"}, "--peaks"},
       {{"plot", in, "--png", d / "p.png", "--width", "20000"},
-       "--width: 20000 is out of range; give a whole number in [64, 16384]"},
+       "--width: 20000 is out of range; give a whole number in [64, 8192]"},
       {{"simulate", "shift", "--from", "-2", "-o", d / "s.csv"}, "--from"},
       {{"simulate", "steady", "--rtol", "2", "-o", d / "s.csv"}, "--rtol"},
       {{"bench", "sim", "--duration", "1e9"}, "--duration"},

@@ -21,6 +21,7 @@
 #include "pipeline/budget.hpp"
 #include "pipeline/decompose.hpp"
 #include "pipeline/errors.hpp"
+#include "pipeline/fft_settings.hpp"
 #include "pipeline/figures.hpp"
 #include "pipeline/inputs.hpp"
 #include "pipeline/tracks.hpp"
@@ -50,7 +51,7 @@ struct Args {
   double order_width = 0.0;
   sift::cli::EmdArgs emd;
   sift::cli::SpectrumArgs spectrum;
-  std::size_t frame = 1024;
+  std::optional<std::size_t> frame;  // stft; 1024 when not given
   std::size_t hop = 256;
   std::string output;
   sift::cli::PlotArgs plot;
@@ -176,12 +177,14 @@ Result stft_track(const sift::io::Channel& ch, std::span<const double> rpm, cons
                   double lo, double hi, std::optional<plot::Heatmap>& map) {
   if (a.imf_column) throw InputError("--imf-column needs --method hht");
   fft::StftOptions so;
-  so.frame_size = a.frame;
+  so.frame_size = a.frame.value_or(1024);
   so.hop_size = a.hop;
   so.sample_rate = ch.sample_rate;
+  // A frame given longer than the signal is refused; the default one is zero-padded.
+  if (a.frame) sift::cli::check_frame(*a.frame, ch.samples.size(), "--frame", ch.path);
   // The spectrogram, its magnitudes, the picture's copy and the ridge search's.
   sift::cli::check_stft_memory(ch.samples.size(), so, 3.0,
-                               fmt::format("--frame {} --hop {}", a.frame, a.hop));
+                               fmt::format("--frame {} --hop {}", so.frame_size, a.hop));
   if (!a.orders.empty()) {
     // Peak scaling: a sinusoid of amplitude A reads A.
     const auto s = fft::spectrogram(ch.samples, so, fft::SpectrumScaling::peak);
@@ -269,7 +272,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
         "or clean the signal");
   }
   if (a.output.empty() && !a.plot.wanted()) {
-    throw InputError("sift dominant: nothing to write; give -o track.csv and/or --png/--svg");
+    throw InputError("nothing to write: give -o track.csv and/or --png/--svg");
   }
   if (!a.output.empty()) sift::io::check_writable(a.output);
   sift::cli::check_plot_outputs(a.plot);
@@ -341,7 +344,7 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
       ->check(sift::cli::NonNegativeNumber);
   sift::cli::add_emd_options(cmd, a->emd, "--emd-method");
   sift::cli::add_spectrum_options(cmd, a->spectrum);
-  cmd->add_option("--frame", a->frame, "stft: frame length, samples")
+  cmd->add_option("--frame", a->frame, "stft: frame length, samples [1024]")
       ->check(sift::cli::Range(2, 1 << 24));
   cmd->add_option("--hop", a->hop, "stft: hop, samples")->check(sift::cli::Range(1, 1 << 24));
   cmd->add_option("-o,--output", a->output, "track.csv | track.npy");

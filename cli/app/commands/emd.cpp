@@ -74,8 +74,7 @@ nlohmann::json summary_json(const hht::Decomposition& d, const Args& a, std::siz
 void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals& g) {
   (void)sift::cli::emd_options(a.emd);  // malformed options fail before the input is read
   if (a.output.empty() && !a.plot.wanted()) {
-    throw sift::cli::InputError(
-        "sift emd: nothing to write; give -o imfs.csv|.npy|.wav and/or --png/--svg");
+    throw sift::cli::InputError("nothing to write: give -o imfs.csv|.npy|.wav and/or --png/--svg");
   }
   if (!a.output.empty()) sift::io::check_writable(a.output);
   sift::cli::check_plot_outputs(a.plot);

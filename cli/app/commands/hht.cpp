@@ -115,7 +115,7 @@ std::vector<double> rpm_from_manifest(const std::string& trace, const sift::io::
 
 void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals& g) {
   if (a.output.empty() && !a.plot.wanted()) {
-    throw InputError("sift hht: nothing to write; give -o spectrum.csv|.npy and/or --png/--svg");
+    throw InputError("nothing to write: give -o spectrum.csv|.npy and/or --png/--svg");
   }
   if (!a.output.empty()) sift::io::check_writable(a.output);
   sift::cli::check_plot_outputs(a.plot);

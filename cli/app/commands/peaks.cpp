@@ -64,6 +64,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
     throw InputError(fmt::format("{}: {} samples give no frame of {} (--frame)", ch.path,
                                  ch.samples.size(), a.frame));
   const fft::Band band = sift::cli::parse_band(a.band, "--band");
+  sift::cli::check_band_bins(band, s.freqs, "--band", a.band);
   const fft::PeakInterpolation interp = parse_interpolation(a.interpolation);
   const fft::RidgeTrack track =
       a.method == "ridge" ? fft::track_ridge(s, {.band = band,

@@ -24,6 +24,7 @@
 #include "pipeline/errors.hpp"
 #include "pipeline/figures.hpp"
 #include "sift/io/signal.hpp"
+#include "sift/plot/render.hpp"
 
 namespace {
 
@@ -323,9 +324,9 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
   cmd->add_option("--png", a->png, "Write a PNG picture here");
   cmd->add_option("--svg", a->svg, "Write an SVG picture here");
   cmd->add_option("--width", a->width, "Picture width in px (PNG) or pt (SVG); default 1000")
-      ->check(sift::cli::Range(64, 16384));
+      ->check(sift::cli::Range(plot::kMinPictureSide, plot::kMaxPictureSide));
   cmd->add_option("--height", a->height, "Picture height; default 600, more for stacks of panels")
-      ->check(sift::cli::Range(64, 16384));
+      ->check(sift::cli::Range(plot::kMinPictureSide, plot::kMaxPictureSide));
   cmd->add_option("--title", a->title, "Title above the figure");
   cmd->add_option("--kind", a->kind, "auto, heatmap, track, stack or lines")->capture_default_str();
   cmd->add_option("--cmap", a->cmap, "Heat-map colour map: viridis, magma or grey")

@@ -45,6 +45,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   fft::WelchOptions o{.segment_size = a.segment, .sample_rate = ch.sample_rate};
   if (const auto hop = sift::cli::resolve_hop(a.hop, a.segment, "--segment")) o.hop_size = *hop;
   if (a.nfft) o.nfft = *a.nfft;
+  sift::cli::check_nfft(o.nfft, a.segment, "--segment");
   sift::cli::apply_window(a.window, o.window);
   o.detrend = a.detrend == "none" ? fft::Detrend::none : fft::Detrend::constant;
   o.average = a.average == "median" ? fft::Average::median : fft::Average::mean;

@@ -78,6 +78,7 @@ fft::StftOptions make_options(const Args& a, double fs) {
     o.overlap = 0;
   }
   if (a.nfft) o.nfft = *a.nfft;
+  sift::cli::check_nfft(o.nfft, o.frame_size, "--frame");
   sift::cli::apply_window(a.window, o.window);
   if (a.no_center) o.center = false;
   if (a.padding) o.padding = *a.padding == "zeros" ? fft::Padding::zeros : fft::Padding::reflect;
@@ -131,7 +132,7 @@ void export_wisdom_file(const std::string& path) {
 
 void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals& g) {
   if (a.output.empty() && !a.plot.wanted()) {
-    throw InputError("sift stft: nothing to write; give -o OUT.csv|OUT.npy and/or --png/--svg");
+    throw InputError("nothing to write: give -o OUT.csv|OUT.npy and/or --png/--svg");
   }
   const bool npy = ends_with(a.output, ".npy");
   if (!a.output.empty()) {
@@ -150,6 +151,8 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
     throw InputError("--rpm-column draws an rpm-frequency (Campbell) map: add --png or --svg");
   }
   fft::StftOptions opts = make_options(a, ch.sample_rate);
+  // A frame given longer than the signal is refused; the default one is zero-padded.
+  if (a.frame) sift::cli::check_frame(*a.frame, ch.samples.size(), "--frame", ch.path);
   if (!a.wisdom.empty()) {
     opts.rigor = fft::Rigor::measure;
     import_wisdom_file(a.wisdom);

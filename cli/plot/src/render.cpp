@@ -403,9 +403,10 @@ double cell_extent(double total, double margins, std::size_t count, const char* 
 
 FigureLayout layout_with(cairo_t* cr, const Figure& fig, double width, double height) {
   fig.validate();
-  if (!(width >= 64.0 && width <= 16384.0 && height >= 64.0 && height <= 16384.0)) {
-    throw std::invalid_argument(
-        fmt::format("plot::render: size {} x {} not in [64, 16384] x [64, 16384]", width, height));
+  const double lo = kMinPictureSide, hi = kMaxPictureSide;
+  if (!(width >= lo && width <= hi && height >= lo && height <= hi)) {
+    throw std::invalid_argument(fmt::format("plot::render: size {} x {} not in [{}, {}] x [{}, {}]",
+                                            width, height, lo, hi, lo, hi));
   }
   FigureLayout L;
   L.width = width;

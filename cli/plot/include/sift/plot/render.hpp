@@ -68,12 +68,18 @@ struct FigureLayout {
 /// picture's size and `path`.
 void check_render_memory(const std::string& path, double width, double height, bool svg);
 
-/// Renders to PNG, width x height pixels, each in [64, 16384]. Throws std::invalid_argument
-/// for a bad figure or size, io::Error when the picture would exceed the memory limit or the
-/// file cannot be written (naming the path and the reason).
+/// The smallest and largest side of a picture, pixels (PNG) or points (SVG). 8192 keeps the
+/// largest PNG (67 Mpixel, 256 MiB) to a few seconds: cairo's PNG encoder takes 13-18 s at 16384.
+inline constexpr int kMinPictureSide = 64;
+inline constexpr int kMaxPictureSide = 8192;
+
+/// Renders to PNG, width x height pixels, each in [kMinPictureSide, kMaxPictureSide]. Throws
+/// std::invalid_argument for a bad figure or size, io::Error when the picture would exceed the
+/// memory limit or the file cannot be written (naming the path and the reason).
 void render_png(const Figure& fig, const std::string& path, int width = 1000, int height = 600);
 
-/// Renders to SVG, width x height points, each in [64, 16384]; same errors as render_png.
+/// Renders to SVG, width x height points, each in [kMinPictureSide, kMaxPictureSide]; same errors
+/// as render_png.
 void render_svg(const Figure& fig, const std::string& path, double width = 1000.0,
                 double height = 600.0);
 
