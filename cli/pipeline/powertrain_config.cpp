@@ -197,13 +197,13 @@ void read_engine(const Reader& rd, const json& j, sim::EngineTorque& e) {
   }
   std::string phase;
   rd.field(j, path, "excitation", phase);
-  if (phase == "physical") {
-    e.phase = sim::ExcitationPhase::physical;
-  } else if (phase == "paper_literal" || phase == "paper-literal") {
-    e.phase = sim::ExcitationPhase::paper_literal;
-  } else if (!phase.empty()) {
-    rd.fail(path + ".excitation",
-            fmt::format("{} is not physical or paper_literal", io::quoted(phase)));
+  if (!phase.empty()) {
+    try {
+      e.phase = sim::parse_excitation_phase(phase);
+    } catch (const std::invalid_argument&) {
+      rd.fail(path + ".excitation",
+              fmt::format("{} is not physical or paper_literal", io::quoted(phase)));
+    }
   }
 }
 
@@ -222,17 +222,13 @@ void read_absorber(const Reader& rd, const json& j, sim::Absorber& a) {
   rd.object(*it, tp, {"scheme", "frequency", "order", "rpm_low", "rpm_high", "table"});
   std::string scheme;
   rd.field(*it, tp, "scheme", scheme);
-  if (scheme == "fixed") {
-    t.scheme = sim::TuningScheme::fixed;
-  } else if (scheme == "follow") {
-    t.scheme = sim::TuningScheme::follow;
-  } else if (scheme == "modified") {
-    t.scheme = sim::TuningScheme::modified;
-  } else if (scheme == "table") {
-    t.scheme = sim::TuningScheme::table;
-  } else if (!scheme.empty()) {
-    rd.fail(tp + ".scheme",
-            fmt::format("{} is not fixed, follow, modified or table", io::quoted(scheme)));
+  if (!scheme.empty()) {
+    try {
+      t.scheme = sim::parse_tuning_scheme(scheme);
+    } catch (const std::invalid_argument&) {
+      rd.fail(tp + ".scheme",
+              fmt::format("{} is not fixed, follow, modified or table", io::quoted(scheme)));
+    }
   }
   rd.field(*it, tp, "frequency", t.frequency, Range::positive);
   rd.field(*it, tp, "order", t.order, Range::positive);
@@ -373,10 +369,7 @@ json powertrain_to_json(const dual_clutch::Parameters& p) {
   const auto& r = p.road;
   const auto& c = p.clutch;
   const auto& t = p.absorber.tuning;
-  const char* scheme = t.scheme == sim::TuningScheme::fixed      ? "fixed"
-                       : t.scheme == sim::TuningScheme::follow   ? "follow"
-                       : t.scheme == sim::TuningScheme::modified ? "modified"
-                                                                 : "table";
+  const std::string scheme = sim::to_string(t.scheme);
   json table = json::array();
   for (const auto& [rpm, hz] : t.table) table.push_back({rpm, hz});
   return {{"inertias",
@@ -404,8 +397,7 @@ json powertrain_to_json(const dual_clutch::Parameters& p) {
           {"engine",
            {{"mean_torque", p.engine.mean},
             {"harmonics", harmonics},
-            {"excitation",
-             p.engine.phase == sim::ExcitationPhase::physical ? "physical" : "paper_literal"}}},
+            {"excitation", sim::to_string(p.engine.phase)}}},
           {"clutch",
            {{"friction_coefficient", c.friction_coefficient},
             {"area", c.area},
@@ -432,13 +424,11 @@ json powertrain_to_json(const dual_clutch::Parameters& p) {
 }
 
 sim::InertiaVariant variant_of(const std::string& name) {
-  if (name == "consistent") return sim::InertiaVariant::consistent;
-  if (name == "paper") return sim::InertiaVariant::paper;
-  throw InputError(fmt::format("--variant '{}': use consistent or paper", name));
-}
-
-const char* variant_name(sim::InertiaVariant v) noexcept {
-  return v == sim::InertiaVariant::paper ? "paper" : "consistent";
+  try {
+    return sim::parse_inertia_variant(name);
+  } catch (const std::invalid_argument&) {
+    throw InputError(fmt::format("--variant {}: use consistent or paper", io::quoted(name)));
+  }
 }
 
 std::vector<int> parse_gears(const std::string& text, const dual_clutch::Parameters& p,
@@ -484,10 +474,7 @@ void apply_absorber(const AbsorberArgs& args, dual_clutch::Parameters& p, double
         "--scheme/--order/--freq need --absorber NODE (or an absorber node in the "
         "configuration)");
   }
-  if (args.scheme == "fixed") t.scheme = sim::TuningScheme::fixed;
-  if (args.scheme == "follow") t.scheme = sim::TuningScheme::follow;
-  if (args.scheme == "modified") t.scheme = sim::TuningScheme::modified;
-  if (args.scheme == "table") t.scheme = sim::TuningScheme::table;
+  if (!args.scheme.empty()) t.scheme = sim::parse_tuning_scheme(args.scheme);  // "off" is above
   if (args.order > 0.0) t.order = args.order;
   if (args.frequency > 0.0) t.frequency = args.frequency;
   if (!args.node.empty() && args.scheme.empty() && args.frequency > 0.0) {

@@ -56,7 +56,6 @@ struct PowertrainArgs {
 /// What the outputs record as the configuration: the file, or "built-in (Table 1-3)".
 [[nodiscard]] std::string powertrain_source(const std::string& config);
 [[nodiscard]] sim::InertiaVariant variant_of(const std::string& name);
-[[nodiscard]] const char* variant_name(sim::InertiaVariant v) noexcept;
 
 /// "all" or a 1-based gear number of the configuration; throws InputError naming `option`.
 [[nodiscard]] std::vector<int> parse_gears(const std::string& text,

@@ -65,10 +65,6 @@ std::vector<std::size_t> master_nodes(const GearModes& g) {
   return cols;
 }
 
-const char* variant_label(sim::InertiaVariant v) {
-  return v == sim::InertiaVariant::paper ? "paper" : "consistent";
-}
-
 plot::Figure mode_shape_figure(const GearModes& g) {
   std::vector<plot::Panel> panels;
   std::vector<double> x;
@@ -90,7 +86,7 @@ plot::Figure mode_shape_figure(const GearModes& g) {
     panels.push_back(std::move(p));
   }
   plot::Figure fig{.title = fmt::format("Fig. 2: mode shapes, gear {} ({} variant)", g.gear,
-                                        variant_label(g.variant)),
+                                        sim::to_string(g.variant)),
                    .panels = std::move(panels),
                    .columns = 3};
   return fig;
@@ -124,7 +120,7 @@ plot::Figure sensitivity_figure(const GearModes& g, const Eigen::MatrixXcd& d,
     panels.push_back(std::move(p));
   }
   return {.title = fmt::format("Fig. 3-8: eigenvalue sensitivities, gear {} ({} variant)", g.gear,
-                               variant_label(g.variant)),
+                               sim::to_string(g.variant)),
           .panels = std::move(panels),
           .columns = 3};
 }
@@ -189,7 +185,7 @@ void modes_stage(Context& c) {
       jv.push_back(std::move(jg));
       if (gear == 3) third.push_back(std::move(g));
     }
-    jt[variant_label(v)] = std::move(jv);
+    jt[sim::to_string(v)] = std::move(jv);
   }
   c.csv("table2_modes.csv", t, {{"variant", "1 = paper, 0 = consistent"}});
   c.results()["table2"] = jt;
@@ -230,8 +226,8 @@ void modes_stage(Context& c) {
   std::vector<std::vector<std::string>> pg;
   for (int gear = 1; gear <= gears; ++gear) {
     for (const auto v : {sim::InertiaVariant::paper, sim::InertiaVariant::consistent}) {
-      std::vector<std::string> row{fmt::format("{}", gear), variant_label(v)};
-      const auto& f = jt[variant_label(v)][static_cast<std::size_t>(gear - 1)]["frequency_hz"];
+      std::vector<std::string> row{fmt::format("{}", gear), sim::to_string(v)};
+      const auto& f = jt[sim::to_string(v)][static_cast<std::size_t>(gear - 1)]["frequency_hz"];
       for (std::size_t k = 1; k < f.size(); ++k) row.push_back(num(f[k].get<double>(), 2));
       pg.push_back(std::move(row));
     }

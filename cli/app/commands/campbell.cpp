@@ -62,12 +62,11 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
   const sift::io::Provenance prov = sift::cli::provenance(cmd, g);
   if (!a.path.empty()) sift::io::write_table(a.path, t, prov);
   if (a.plot.wanted()) {
-    sift::cli::write_plot(
-        sift::cli::campbell_figure(
-            c, a.plot.title.empty()
-                   ? fmt::format("Campbell diagram ({} variant)", sift::cli::variant_name(variant))
-                   : a.plot.title),
-        a.plot);
+    sift::cli::write_plot(sift::cli::campbell_figure(
+                              c, a.plot.title.empty() ? fmt::format("Campbell diagram ({} variant)",
+                                                                    sim::to_string(variant))
+                                                      : a.plot.title),
+                          a.plot);
   }
 
   if (a.json) {
@@ -91,7 +90,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
       }
       gears_j.push_back({{"gear", c.gears[gi]}, {"modes", modes}});
     }
-    const json out = {{"variant", sift::cli::variant_name(variant)},
+    const json out = {{"variant", sim::to_string(variant)},
                       {"rpm", {lo, hi}},
                       {"orders", c.orders},
                       {"gears", gears_j},
@@ -101,7 +100,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
     return;
   }
   fmt::print("engine orders {} over {:g}-{:g} rpm ({} variant{}): {} crossings\n",
-             fmt::join(c.orders, ", "), lo, hi, sift::cli::variant_name(variant),
+             fmt::join(c.orders, ", "), lo, hi, sim::to_string(variant),
              p.absorber.node.empty() ? "" : ", absorber on " + p.absorber.node, c.crossings.size());
   fmt::print("{:>5} {:>4} {:>5} {:>4} {:>9} {:>9}\n", "point", "gear", "order", "mode", "rpm",
              "freq_Hz");

@@ -69,9 +69,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
     f[k] = a.log ? a.fmin * std::pow(a.fmax / a.fmin, u) : a.fmin + (a.fmax - a.fmin) * u;
   }
   f.back() = a.fmax;
-  const sim::Response q = a.quantity == "velocity"       ? sim::Response::velocity
-                          : a.quantity == "acceleration" ? sim::Response::acceleration
-                                                         : sim::Response::angle;
+  const sim::Response q = sim::parse_response(a.quantity);  // checked as parsed
   const auto h = sim::frf(lin, a.input, out, f, q);
   sift::io::Table t;
   t.names = {"freq_hz", "magnitude", "phase_deg", "real", "imag"};

@@ -38,7 +38,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
   sift::cli::apply_absorber(a.absorber, p);
   const sim::InertiaVariant variant = sift::cli::variant_of(a.powertrain.variant);
   const auto gears = sift::cli::parse_gears(a.gear, p, "--gear");
-  json out = {{"variant", sift::cli::variant_name(variant)},
+  json out = {{"variant", sim::to_string(variant)},
               {"config", sift::cli::powertrain_source(a.powertrain.config)},
               {"gears", json::array()}};
   for (const int gear : gears) {
@@ -47,7 +47,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
     const auto modes = sim::modes(lin);
     json jg = {{"gear", gear}, {"dofs", lin.dofs}, {"modes", json::array()}};
     if (!a.json) {
-      fmt::print("gear {} ({} variant); DOFs {}\n", gear, sift::cli::variant_name(variant),
+      fmt::print("gear {} ({} variant); DOFs {}\n", gear, sim::to_string(variant),
                  fmt::join(lin.dofs, " "));
       fmt::print("{:>4} {:>12} {:>10} {:>10} {:>13} {:>13}\n", "mode", "freq_Hz", "-Re/Im_%",
                  "-Re/|l|_%", "Re(l)_1/s", "Im(l)_rad/s");

@@ -39,7 +39,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
   const sift::io::Provenance prov = sift::cli::provenance(cmd, g);
 
   sift::io::Table table;
-  json out = {{"variant", sift::cli::variant_name(variant)}, {"gears", json::array()}};
+  json out = {{"variant", sim::to_string(variant)}, {"gears", json::array()}};
   bool first_gear = true;
   for (const int gear : gears) {
     const sim::Network net = sim::dual_clutch::gear_network(p, gear);
@@ -59,7 +59,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
     for (const auto& node : net.nodes) jg["nodes"].push_back(node.name);
     if (!a.json && a.output.empty()) {
       fmt::print(
-          "gear {} ({} variant): {} per mode and inertia\n", gear, sift::cli::variant_name(variant),
+          "gear {} ({} variant): {} per mode and inertia\n", gear, sim::to_string(variant),
           a.relative ? "(J/f) df/dJ (dimensionless)" : "df/dJ = Im(dl/dJ)/2pi in Hz/(kg m^2)");
       fmt::print("{:>4} {:>10}", "mode", "freq_Hz");
       for (const auto& node : net.nodes) fmt::print(" {:>11}", node.name);

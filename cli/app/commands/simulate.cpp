@@ -269,7 +269,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
       {"gears", gears},
       {"shifts", shifts},
       {"clutch_events", events},
-      {"variant", sift::cli::variant_name(opts.variant)},
+      {"variant", sim::to_string(opts.variant)},
       {"excitation",
        p.engine.phase == sim::ExcitationPhase::physical ? "physical" : "paper-literal"},
       {"road_load", a.road},

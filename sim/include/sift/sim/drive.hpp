@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -22,6 +23,11 @@ struct Harmonic {
 /// frequency is order·(ω + t·dω/dt)).
 enum class ExcitationPhase { physical, paper_literal };
 
+/// "physical", "paper_literal" (also parsed: "paper-literal"); parse_excitation_phase() is its
+/// inverse and throws std::invalid_argument listing the names.
+[[nodiscard]] std::string to_string(ExcitationPhase v);
+[[nodiscard]] ExcitationPhase parse_excitation_phase(std::string_view name);
+
 struct EngineTorque {
   double mean = 100.0;  ///< T_E0, N·m
   std::vector<Harmonic> harmonics{{2.0, 1.8}, {4.0, 0.7}};
@@ -33,6 +39,11 @@ struct EngineTorque {
 /// still moves freely under the torques, as in the paper); `state` takes the engine DOF's own
 /// angle and speed.
 enum class SpeedMode { constant, ramp, table, state };
+
+/// "constant", "ramp", "table", "state"; parse_speed_mode() is its inverse and throws
+/// std::invalid_argument listing the names.
+[[nodiscard]] std::string to_string(SpeedMode v);
+[[nodiscard]] SpeedMode parse_speed_mode(std::string_view name);
 
 struct EngineSpeed {
   SpeedMode mode = SpeedMode::constant;
@@ -52,6 +63,11 @@ struct EngineSpeed {
 /// drivetrain follow the prescribed engine speed exactly under the mean engine torque (the
 /// paper's "vehicle resistance ... to balance the mean output torque").
 enum class RoadLoadMode { none, eq14, balance };
+
+/// "none", "eq14", "balance"; parse_road_load_mode() is its inverse and throws
+/// std::invalid_argument listing the names.
+[[nodiscard]] std::string to_string(RoadLoadMode v);
+[[nodiscard]] RoadLoadMode parse_road_load_mode(std::string_view name);
 
 struct Drive {
   std::string engine_node = "J1";

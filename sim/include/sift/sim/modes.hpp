@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sift/sim/network.hpp"
@@ -44,6 +45,11 @@ struct ModalOptions {
 
 /// Quantity measured by a frequency response.
 enum class Response { angle, velocity, acceleration };
+
+/// "angle", "velocity", "acceleration"; parse_response() is its inverse and throws
+/// std::invalid_argument listing the names.
+[[nodiscard]] std::string to_string(Response v);
+[[nodiscard]] Response parse_response(std::string_view name);
 
 /// Output coordinate: θ_a (b empty) or θ_a − θ_b of named nodes/absorbers.
 struct Coordinate {

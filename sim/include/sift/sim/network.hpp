@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -44,6 +45,11 @@ struct Mesh {
 /// How a meshed inertia is reflected: `consistent` = ratio² always; `paper` = as printed.
 enum class InertiaVariant { consistent, paper };
 
+/// "consistent", "paper"; parse_inertia_variant() is its inverse and throws std::invalid_argument
+/// listing the names.
+[[nodiscard]] std::string to_string(InertiaVariant v);
+[[nodiscard]] InertiaVariant parse_inertia_variant(std::string_view name);
+
 /// Piecewise linear function of time through (t, value) points, constant beyond the ends.
 struct Schedule {
   std::vector<std::pair<double, double>> points;  ///< strictly increasing t; empty = 0
@@ -73,6 +79,11 @@ enum class TuningScheme {
   modified,  ///< linear in rpm from 0.7·order·rpm_low/60 at rpm_low to 1.3·order·rpm_high/60
   table      ///< f(rpm) piecewise linear through `table` (rpm, Hz)
 };
+
+/// "fixed", "follow", "modified", "table"; parse_tuning_scheme() is its inverse and throws
+/// std::invalid_argument listing the names.
+[[nodiscard]] std::string to_string(TuningScheme v);
+[[nodiscard]] TuningScheme parse_tuning_scheme(std::string_view name);
 
 struct AbsorberTuning {
   TuningScheme scheme = TuningScheme::fixed;

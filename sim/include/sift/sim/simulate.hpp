@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sift/sim/drive.hpp"
@@ -42,6 +43,12 @@ enum class Status {
   rhs_failure,
   other_failure
 };
+
+/// "success", "too_much_work", "too_much_accuracy", "error_test_failure", "convergence_failure",
+/// "rhs_failure", "other_failure"; parse_status() is its inverse and throws std::invalid_argument
+/// listing the names.
+[[nodiscard]] std::string to_string(Status v);
+[[nodiscard]] Status parse_status(std::string_view name);
 
 struct SolverStats {
   long steps = 0, rhs_evals = 0, jac_evals = 0, error_test_fails = 0, nonlinear_iters = 0,
