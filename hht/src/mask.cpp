@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -21,7 +22,9 @@
 #include "sift/fft/peaks.hpp"
 #include "sift/fft/plan.hpp"
 #include "sift/fft/window.hpp"
+#include "sift/hht/angle_domain.hpp"
 #include "sift/hht/emd.hpp"
+#include "sift/hht/interpolation.hpp"
 
 namespace sift::hht {
 namespace {
@@ -51,14 +54,13 @@ std::size_t sign_changes(const double* x, std::size_t n) noexcept {
 // fade through resonances: a mask that follows them keeps the same ratio to the signal
 // everywhere, where one constant amplitude is too weak at a resonance and too strong between.
 // `freq` is a fixed mask's frequency in cycles per sample (unused by order masks).
-void local_amplitude(const double* r, std::size_t n, const MaskOptions& mask, std::size_t k,
+void local_amplitude(const double* r, std::size_t n, const MaskOptions& mask, double order,
                      double freq, std::vector<double>& out) {
   std::vector<double> cum(n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) cum[i + 1] = cum[i] + r[i] * r[i];
   out.resize(n);
   const bool tracked = !mask.orders.empty();
   const double* phi = mask.shaft_angle.data();
-  const double order = tracked ? mask.orders[k] : 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     // The mask's phase step at sample i, radians per sample.
     double step = 2.0 * std::numbers::pi * freq;
@@ -73,6 +75,22 @@ void local_amplitude(const double* r, std::size_t n, const MaskOptions& mask, st
     const double ms = (cum[hi] - cum[lo]) / static_cast<double>(hi - lo);
     out[i] = mask.amplitude * std::sqrt(2.0 * std::max(ms, 0.0));
   }
+}
+
+// The first IMF's ceiling mask sits an octave above its component (masked_imf): masks
+// separate octave pairs, and on the shift a ceiling at 3 orders left order 12 (191 Hz) in the
+// order-4 IMF, its marginal peak at 62.2 Hz (63.7 Hz with the octave).
+constexpr double kCeiling = 2.0;
+
+// Whether a mask of this order (or frequency, cycles per sample) stays below Nyquist on every
+// sample.
+bool ceiling_fits(const MaskOptions& mask, double order, double freq, std::size_t n) noexcept {
+  if (mask.orders.empty()) return freq < 0.5;
+  const double* phi = mask.shaft_angle.data();
+  for (std::size_t i = 1; i < n; ++i) {
+    if (order * std::abs(phi[i] - phi[i - 1]) >= std::numbers::pi) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -123,7 +141,7 @@ void MaskOptions::validate() const {
 namespace detail {
 
 MaskScratch::MaskScratch(std::size_t n, std::size_t phases)
-    : work(n), acc(n), sifted(n), phase_imfs(n * phases), source(n), cols(phases) {}
+    : work(n), acc(n), sifted(n), phase_imfs(n * phases), source(n), ceiling(n), cols(phases) {}
 
 MaskedImf masked_imf(const double* in, double* out, Workspace& ws, const EmdOptions& opts,
                      const MaskOptions& mask, std::size_t k, double freq, double amp,
@@ -133,7 +151,6 @@ MaskedImf masked_imf(const double* in, double* out, Workspace& ws, const EmdOpti
   const bool adaptive = tracked || mask.adaptive;
   // np.linspace(0, 2 pi, P + 1)[:P]: i * step + 0.
   const double phase_step = 2.0 * std::numbers::pi / static_cast<double>(mask.phases);
-  const double zf = tracked ? 0.0 : freq * 2.0 * std::numbers::pi;
   const double order = tracked ? mask.orders[k] : 0.0;
   // The adaptive rule tightens Rilling's thresholds five times: the envelopes' amplitude
   // includes the mask's (about the signal's own size), so |mean| / amplitude falls below the
@@ -149,25 +166,27 @@ MaskedImf masked_imf(const double* in, double* out, Workspace& ws, const EmdOpti
   const EmdOptions& so = adaptive ? tight : opts;
   MaskedImf res;
   res.stats.converged = true;
-  // One extraction from `src` into out; order masks repeat it on their own IMF, each time
+  // One extraction from `src` into dst with the mask of order `ord` (fixed masks: of
+  // frequency `f`, cycles per sample); order masks repeat it on their own IMF, each time
   // giving back to the residue what the mask rejects.
-  const auto extract = [&](const double* src) {
-    if (adaptive) local_amplitude(src, n, mask, k, freq, s.amp_track);
+  const auto extract = [&](const double* src, double* dst, double ord, double f) {
+    if (adaptive) local_amplitude(src, n, mask, ord, f, s.amp_track);
+    const double w = f * 2.0 * std::numbers::pi;
     for (std::size_t p = 0; p < mask.phases; ++p) {
       const double phi = static_cast<double>(p) * phase_step;
       double* m = s.work.data();
       if (tracked) {
         const double* angle = mask.shaft_angle.data();
         const double* a = s.amp_track.data();
-        for (std::size_t i = 0; i < n; ++i) m[i] = a[i] * std::cos(order * angle[i] + phi);
+        for (std::size_t i = 0; i < n; ++i) m[i] = a[i] * std::cos(ord * angle[i] + phi);
       } else if (adaptive) {
         const double* a = s.amp_track.data();
         for (std::size_t i = 0; i < n; ++i) {
-          m[i] = a[i] * std::cos(zf * static_cast<double>(i) + phi);
+          m[i] = a[i] * std::cos(w * static_cast<double>(i) + phi);
         }
       } else {
         for (std::size_t i = 0; i < n; ++i) {
-          m[i] = amp * std::cos(zf * static_cast<double>(i) + phi);
+          m[i] = amp * std::cos(w * static_cast<double>(i) + phi);
         }
       }
       for (std::size_t i = 0; i < n; ++i) s.acc[i] = src[i] + m[i];
@@ -184,13 +203,33 @@ MaskedImf masked_imf(const double* in, double* out, Workspace& ws, const EmdOpti
     }
     // np.mean(axis=1): the row sums, numpy's order, over P.
     for (std::size_t i = 0; i < n; ++i) {
-      out[i] = numpy_row_sum(s.cols.data(), mask.phases, i) / static_cast<double>(mask.phases);
+      dst[i] = numpy_row_sum(s.cols.data(), mask.phases, i) / static_cast<double>(mask.phases);
     }
   };
-  extract(in);
+  extract(in, out, order, freq);
   for (std::size_t r = 0; adaptive && r < mask.refinements; ++r) {
     std::copy(out, out + n, s.source.begin());
-    extract(s.source.data());
+    extract(s.source.data(), out, order, freq);
+  }
+  // The ceiling (adaptive rule, first IMF): a masked sifting takes everything above its mask,
+  // so the first IMF also holds what lies far above the component: other orders, modes rung by
+  // clutch events. A small tone far above moves the instantaneous frequency a lot (by its
+  // amplitude ratio times the frequency gap: the shift's modes at 345-367 Hz swing the order-4
+  // IMF's by +-1.3 Hz at 281-303 Hz, and the marginal's order-4 peak sits on the swing's top,
+  // 64.5 Hz), so one more masked extraction an octave above takes it out of the IMF. The caller
+  // keeps it out of the later IMFs' sifting (they would take it up again) and in the residue.
+  // Skipped where the octave reaches Nyquist. Later IMFs need none: the first took all above.
+  if (adaptive && k == 0 && ceiling_fits(mask, kCeiling * order, kCeiling * freq, n)) {
+    std::copy(out, out + n, s.source.begin());
+    double* above = s.ceiling.data();
+    // Its siftings count; what stopped the IMF and whether it may go on stay the IMF's own.
+    const bool go_on = res.go_on;
+    const SiftStop stop = res.stats.stop;
+    extract(s.source.data(), above, kCeiling * order, kCeiling * freq);
+    res.go_on = go_on;
+    res.stats.stop = stop;
+    res.above = above;
+    for (std::size_t i = 0; i < n; ++i) out[i] = s.source[i] - above[i];
   }
   return res;
 }
@@ -309,6 +348,8 @@ Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts, const 
   const std::vector<double> freqs = detail::mask_frequencies(x.data(), ws, opts, mask);
   const std::size_t kmax = detail::mask_count(mask, freqs);
   detail::MaskScratch scratch(n, mask.phases);
+  std::vector<double> aside;  // the ceilings' parts: in the residue, not sifted again
+  std::vector<double> sifted_from;
   double sd = detail::numpy_std(x.data(), n);
   DecompositionStop stop = DecompositionStop::max_imfs;
   for (std::size_t k = 0; k < kmax; ++k) {
@@ -316,8 +357,8 @@ Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts, const 
     imfs.resize((k + 1) * n);
     double* imf = imfs.data() + k * n;
     const detail::MaskedImf m =
-        detail::masked_imf(residual.data(), imf, ws, opts, mask, k, freqs.empty() ? 0.0 : freqs[k],
-                           mask.amplitude * sd, scratch);
+        detail::masked_imf(aside.empty() ? residual.data() : sifted_from.data(), imf, ws, opts,
+                           mask, k, freqs.empty() ? 0.0 : freqs[k], mask.amplitude * sd, scratch);
     ImfStats st = m.stats;
     const detail::ExtremaCounts c = detail::count_extrema(imf, n, ws.rule);
     st.maxima = c.maxima;
@@ -329,7 +370,16 @@ Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts, const 
     for (std::size_t j = 0; j <= k; ++j) cols[j] = imfs.data() + j * n;
     for (std::size_t i = 0; i < n; ++i)
       residual[i] = x[i] - detail::numpy_row_sum(cols.data(), k + 1, i);
+    if (m.above != nullptr) {
+      aside.resize(n, 0.0);
+      for (std::size_t i = 0; i < n; ++i) aside[i] += m.above[i];
+    }
     if (k + 1 == kmax) break;
+    if (!aside.empty()) {
+      // What the next IMF is sifted from; the residue returned keeps the ceilings' parts.
+      sifted_from.resize(n);
+      for (std::size_t i = 0; i < n; ++i) sifted_from[i] = residual[i] - aside[i];
+    }
     double l1 = 0.0;
     for (std::size_t i = 0; i < n; ++i) l1 += std::abs(imf[i]);
     if (l1 < mask.sift_threshold) {
@@ -343,6 +393,76 @@ Decomposition mask_emd(std::span<const double> x, const EmdOptions& opts, const 
   }
   const std::size_t k = stats.size();  // before stats is moved from
   return detail::assemble(x, imfs, k, residual, std::move(stats), stop);
+}
+
+Decomposition in_angle_domain(std::span<const double> x, const MaskOptions& mask,
+                              const FixedMaskRun& run) {
+  const char* fn = "hht::in_angle_domain";
+  mask.validate();
+  detail::check_finite(x, fn);
+  if (mask.orders.empty()) {
+    throw std::invalid_argument(std::string(fn) + ": needs order masks (orders is empty)");
+  }
+  const std::size_t n = x.size();
+  detail::check_mask_length(mask, n, fn);
+  if (n <= 3) return run(x, mask);
+  const std::vector<double>& phi = mask.shaft_angle;
+  // The angle must increase strictly (or decrease strictly: a shaft turning backwards is the
+  // same problem mirrored); the finest uniform step is the slowest sample's.
+  const double sense = phi[n - 1] >= phi[0] ? 1.0 : -1.0;
+  std::vector<double> u(n);  // the angle, increasing
+  double slowest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    u[i] = sense * phi[i];
+    if (i > 0) {
+      if (!(u[i] > u[i - 1])) {
+        throw std::invalid_argument(std::string(fn) +
+                                    ": the angle domain needs a shaft turning one way; the "
+                                    "shaft angle stands still or turns back at sample " +
+                                    detail::format_value(i));
+      }
+      slowest = std::min(slowest, u[i] - u[i - 1]);
+    }
+  }
+  const double span = u[n - 1] - u[0];
+  // At most 16 n samples (a shaft 16 times slower somewhere than on average): beyond that the
+  // resampled signal would cost more than the decomposition is worth.
+  const double steps = std::ceil(span / slowest);
+  if (!(steps <= 16.0 * static_cast<double>(n))) {
+    throw std::invalid_argument(std::string(fn) + ": the angle domain would need " +
+                                detail::format_value(steps) + " samples for " +
+                                detail::format_value(n) +
+                                " (the shaft is nearly at rest somewhere); use the time domain");
+  }
+  const auto m = static_cast<std::size_t>(steps) + 1;
+  const double step = span / static_cast<double>(m - 1);
+  std::vector<double> theta(m);
+  for (std::size_t j = 0; j < m; ++j) theta[j] = u[0] + step * static_cast<double>(j);
+  theta[m - 1] = u[n - 1];
+  const std::vector<double> y = interpolate(Spline::not_a_knot, u, x, theta);
+  // Every order is a constant frequency there: orders[k] step / (2 pi) cycles per sample.
+  MaskOptions fixed = mask;
+  fixed.frequencies.clear();
+  for (const double o : mask.orders)
+    fixed.frequencies.push_back(o * step / (2.0 * std::numbers::pi));
+  fixed.orders.clear();
+  fixed.shaft_angle.clear();
+  fixed.automatic = false;
+  fixed.adaptive = true;
+  fixed.max_imfs = std::min(mask.max_imfs, mask.orders.size());
+  const Decomposition d = run(y, fixed);
+  Eigen::MatrixXd imfs(static_cast<Eigen::Index>(n), d.imfs.cols());
+  Eigen::VectorXd residual =
+      Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(n));
+  for (Eigen::Index k = 0; k < d.imfs.cols(); ++k) {
+    const std::vector<double> back =
+        interpolate(Spline::not_a_knot, theta, std::span<const double>(d.imfs.col(k).data(), m), u);
+    for (std::size_t i = 0; i < n; ++i) {
+      imfs(static_cast<Eigen::Index>(i), k) = back[i];
+      residual[static_cast<Eigen::Index>(i)] -= back[i];
+    }
+  }
+  return detail::assemble(x, std::move(imfs), std::move(residual), d.stats, d.stop);
 }
 
 }  // namespace sift::hht

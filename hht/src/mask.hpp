@@ -13,7 +13,7 @@ namespace sift::hht::detail {
 /// Buffers for masked sifting of signals of n samples, allocated once.
 struct MaskScratch {
   MaskScratch(std::size_t n, std::size_t phases);
-  std::vector<double> work, acc, sifted, phase_imfs, amp_track, source;
+  std::vector<double> work, acc, sifted, phase_imfs, amp_track, source, ceiling;
   std::vector<const double*> cols;
 };
 
@@ -24,13 +24,21 @@ struct MaskScratch {
 struct MaskedImf {
   bool go_on = false;
   ImfStats stats;
+  /// The ceiling's part (n values in the scratch, valid until its next use), taken out of the
+  /// IMF: the caller keeps it out of what the next IMFs are sifted from (a masked sifting takes
+  /// everything above its mask, so the next IMF would take it up) and leaves it in the residue.
+  /// Null when there was no ceiling.
+  const double* above = nullptr;
 };
 
 /// IMF k of `in` (n = ws.n samples) into out: the mean over the mask's phases p of
 /// S(in + m_p) - m_p, S one IMF's sifting under opts. Fixed masks: m_p(i) = amp cos(2 pi freq i +
 /// 2 pi p / P) (freq in cycles per sample). Order masks (mask.orders): m_p(i) = a(i)
 /// cos(orders[k] phi(i) + 2 pi p / P) with a(i) from the local RMS of what is sifted, repeated
-/// mask.refinements times on its own result.
+/// mask.refinements times on its own result. Under the adaptive rule (and for order masks) a
+/// last extraction for the first IMF (k = 0) with a ceiling mask well above (see mask.cpp)
+/// takes what lies far above the component out of the IMF into MaskedImf::above (skipped
+/// where that mask would reach Nyquist).
 [[nodiscard]] MaskedImf masked_imf(const double* in, double* out, Workspace& ws,
                                    const EmdOptions& opts, const MaskOptions& mask, std::size_t k,
                                    double freq, double amp, MaskScratch& s);
