@@ -55,6 +55,10 @@ void add_emd_options(Command* cmd, EmdArgs& a, const std::string& method_flag) {
   cmd->add_option("--mask-refinements", a.mask_refinements,
                   "Adaptive masks: repeat each masked extraction on its own IMF this often")
       ->check(Range(0, 16));
+  cmd->add_option("--mask-domain", a.mask_domain,
+                  "Order masks: time (masks follow the shaft angle on the samples) or angle "
+                  "(resample to uniform shaft angle, fixed masks there, map back)")
+      ->check(IsMember({"time", "angle"}));
   cmd->add_option("--rpm-column", a.rpm_column,
                   "Shaft speed in rpm, a column of IN (or of --rpm-file): what --mask orders:... "
                   "follows");
@@ -88,6 +92,16 @@ void add_spectrum_options(Command* cmd, SpectrumArgs& a) {
                 "Spread each sample over the bins its instantaneous frequency passes through to "
                 "the next sample's: a continuous ridge on bins finer than the frequency's change "
                 "per sample (totals unchanged)");
+}
+
+void add_smooth_options(Command* cmd, SmoothArgs& a, const std::string& time_unit,
+                        const std::string& freq_unit) {
+  cmd->add_option("--smooth-time", a.time,
+                  "Gaussian smoothing of the map for display, sigma in " + time_unit)
+      ->check(Range(0.0, 100.0));
+  cmd->add_option("--smooth-freq", a.freq,
+                  "Gaussian smoothing of the map for display, sigma in " + freq_unit)
+      ->check(Range(0.0, 100.0));
 }
 
 void add_window_options(Command* cmd, WindowArgs& a, bool symmetric_flag) {

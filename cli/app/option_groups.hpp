@@ -38,6 +38,12 @@ void add_emd_options(Command* cmd, EmdArgs& a, const std::string& method_flag = 
 /// --if, --bins, --fmin, --fmax, --log, --value, --decimate, --keep-unreliable, --spread.
 void add_spectrum_options(Command* cmd, SpectrumArgs& a);
 
+/// --smooth-time, --smooth-freq: display smoothing of the Hilbert-spectrum map (what `cmd`
+/// draws or writes as a map); `time_unit` names what a time step is there ("time steps",
+/// "time steps (rpm bins)").
+void add_smooth_options(Command* cmd, SmoothArgs& a, const std::string& time_unit = "time steps",
+                        const std::string& freq_unit = "frequency bins");
+
 /// --window, --beta, --std, --alpha (and --symmetric when asked for).
 void add_window_options(Command* cmd, WindowArgs& a, bool symmetric_flag = false);
 /// --hop/--overlap for a frame option named `frame_flag`, whose default is `default_text`.

@@ -11,6 +11,7 @@
 
 #include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
+#include "sift/hht/angle_domain.hpp"
 #include "sift/hht/emd.hpp"
 #include "sift/hht/presets.hpp"
 #include "sift/io/progress.hpp"
@@ -185,6 +186,16 @@ hht::MaskOptions mask_options(const EmdArgs& a, double fs, std::span<const doubl
       }
     }
     m.max_imfs = m.orders.size();
+    if (a.mask_domain == "angle") {
+      for (std::size_t i = 1; i < n; ++i) {
+        if (!(rpm[i] > 0.0) || !(rpm[i - 1] > 0.0)) {
+          throw InputError(fmt::format(
+              "--mask-domain angle: the shaft speed is {} rpm at sample {}; the angle domain "
+              "needs a turning shaft throughout (use --mask-domain time)",
+              rpm[rpm[i] > 0.0 ? i - 1 : i], rpm[i] > 0.0 ? i - 1 : i));
+        }
+      }
+    }
     return m;
   }
   for (double hz : mask_numbers(a.mask, spec, "a frequency above 0 Hz")) {
@@ -261,9 +272,16 @@ hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const 
     throw InputError(fmt::format("--mask {}: the shaft speed has {} values for {} samples", a.mask,
                                  rpm.size(), x.size()));
   }
+  // --mask-domain angle: order masks as fixed masks on the signal resampled to uniform angle.
+  const bool angle = wants_rpm(a) && a.mask_domain == "angle";
   if (kind == Kind::emd) {
     hht::Decomposition d =
-        a.mask.empty() ? hht::emd(x, eo) : hht::mask_emd(x, eo, mask_options(a, fs, rpm));
+        a.mask.empty() ? hht::emd(x, eo)
+        : angle        ? hht::in_angle_domain(x, mask_options(a, fs, rpm),
+                                              [&eo](std::span<const double> y, const hht::MaskOptions& m) {
+                                         return hht::mask_emd(y, eo, m);
+                                       })
+                       : hht::mask_emd(x, eo, mask_options(a, fs, rpm));
     warn_if_suspect(d, g);
     return d;
   }
@@ -281,9 +299,19 @@ hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const 
       .threads = a.threads,
       .progress = [&bar](std::size_t done, std::size_t) { bar.update(done); },
       .mask = a.mask.empty() ? std::nullopt : std::optional(mask_options(a, fs, rpm))};
-  hht::Decomposition d = kind == Kind::eemd      ? hht::eemd(x, o)
-                         : kind == Kind::ceemdan ? hht::ceemdan(x, o)
-                                                 : hht::iceemdan(x, o);
+  const auto ensemble = [kind](std::span<const double> y, const hht::EnsembleOptions& eo2) {
+    return kind == Kind::eemd      ? hht::eemd(y, eo2)
+           : kind == Kind::ceemdan ? hht::ceemdan(y, eo2)
+                                   : hht::iceemdan(y, eo2);
+  };
+  hht::Decomposition d =
+      angle ? hht::in_angle_domain(x, *o.mask,
+                                   [&](std::span<const double> y, const hht::MaskOptions& m) {
+                                     hht::EnsembleOptions om = o;
+                                     om.mask = m;
+                                     return ensemble(y, om);
+                                   })
+            : ensemble(x, o);
   bar.finish();
   warn_if_suspect(d, g);
   return d;
@@ -298,6 +326,10 @@ hht::InstantaneousOptions instantaneous_options(const SpectrumArgs& a, double fs
   }
   o.sample_rate = fs;
   return o;
+}
+
+fft::RowMatrix<double> smoothed(const fft::RowMatrix<double>& map, const SmoothArgs& a) {
+  return a.wanted() ? hht::gaussian_smooth(map, a.time, a.freq) : map;
 }
 
 hht::HilbertSpectrumOptions spectrum_options(const SpectrumArgs& a, std::size_t n) {

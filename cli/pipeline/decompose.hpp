@@ -36,9 +36,10 @@ struct EmdArgs {
   std::size_t mask_phases = 4;
   double mask_amplitude = 1.0;
   std::size_t mask_refinements = 2;
-  std::string mask_rule;   ///< emd | adaptive; empty: emd with --preset emd, adaptive otherwise
-  std::string rpm_column;  ///< shaft speed column (of IN, or of rpm_file) for order masks
-  std::string rpm_file;    ///< another file holding the rpm column (same samples as IN)
+  std::string mask_rule;  ///< emd | adaptive; empty: emd with --preset emd, adaptive otherwise
+  std::string mask_domain = "time";  ///< order masks: time | angle (MaskOptions::angle_domain)
+  std::string rpm_column;            ///< shaft speed column (of IN, or of rpm_file) for order masks
+  std::string rpm_file;              ///< another file holding the rpm column (same samples as IN)
   std::size_t ensemble = 100;
   double noise = 0.2;
   std::uint64_t seed = 0;
@@ -88,6 +89,18 @@ struct SpectrumArgs {
   bool spread = false;  ///< spread each sample over the bins its IF passes to the next
 };
 [[nodiscard]] hht::InstantaneousOptions instantaneous_options(const SpectrumArgs& a, double fs);
+
+/// --smooth-time, --smooth-freq: Gaussian smoothing of a Hilbert-spectrum map for display
+/// (hht::gaussian_smooth), sigma in time steps and in frequency bins; 0 leaves a direction
+/// alone. Only what is drawn or written as a map is smoothed, never what is measured on it.
+struct SmoothArgs {
+  double time = 0.0;
+  double freq = 0.0;
+  [[nodiscard]] bool wanted() const noexcept { return time > 0.0 || freq > 0.0; }
+};
+/// The map smoothed as `a` asks (a copy of it when nothing is asked).
+[[nodiscard]] fft::RowMatrix<double> smoothed(const fft::RowMatrix<double>& map,
+                                              const SmoothArgs& a);
 /// The spectrum options for n samples (resolves the automatic decimation).
 [[nodiscard]] hht::HilbertSpectrumOptions spectrum_options(const SpectrumArgs& a, std::size_t n);
 

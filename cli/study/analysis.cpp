@@ -67,7 +67,7 @@ TimeFrequency hht_analysis(std::span<const double> x, const Grid& g, const EmdAr
   r.imfs = h.decomposition.size();
   for (const double t : h.spectrum.times) r.times.push_back(t + g.t0);
   r.freqs = h.spectrum.grid.centres();
-  r.map = h.spectrum.dense();
+  r.map = smoothed(h.spectrum.dense(), g.hht_smooth);
   hht::DominantTrackOptions o;
   o.band.fmin = g.band_lo;
   o.band.fmax = g.band_hi;

@@ -39,6 +39,7 @@ struct Grid {
   double fmax = 0.0;         ///< Hz, top of both maps (<= fs/2)
   double band_lo = 0.0, band_hi = 0.0;  ///< Hz, where the dominant track looks
   double hht_bin_hz = 0.0;  ///< the Hilbert spectrum's bin width; 0 = the STFT's, fs / frame
+  SmoothArgs hht_smooth{};  ///< display smoothing of the Hilbert map (sift hht --smooth-*)
 };
 
 /// STFT (Hann, power) and its largest-bin track inside the band.
@@ -46,7 +47,8 @@ struct Grid {
 /// EMD-family decomposition, analytic-signal instantaneous frequency, Hilbert energy
 /// spectrum on the STFT's bin width and hop, and its dominant track (no continuity penalty).
 /// `rpm` (one value per sample) is the shaft speed order masks (emd.mask = "orders:...")
-/// follow; with them, order_deviation is filled.
+/// follow; with them, order_deviation is filled. The map is smoothed as g.hht_smooth asks; the
+/// track and the marginal come from the unsmoothed spectrum.
 [[nodiscard]] TimeFrequency hht_analysis(std::span<const double> x, const Grid& g,
                                          const EmdArgs& emd, const std::string& label,
                                          std::span<const double> rpm = {});

@@ -31,6 +31,7 @@ struct Args {
   std::size_t hop = 128;
   double fmax = 0.0;
   bool log_frequency = false;
+  sift::cli::SmoothArgs smooth;
   sift::cli::PlotArgs plot;
 };
 
@@ -74,7 +75,7 @@ void run(const Args& a, const sift::cli::Globals& g) {
   sa.bins = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(fmax / df)));
   sa.decimate = a.hop;
   const sift::cli::HhtRun h = sift::cli::run_hht(ch, a.emd, sa, g, rpm, 2.0);
-  const fft::RowMatrix<double> hmap = h.spectrum.dense();
+  const fft::RowMatrix<double> hmap = sift::cli::smoothed(h.spectrum.dense(), a.smooth);
 
   const std::string label = "amplitude (dB)";
   plot::Heatmap left = sift::cli::time_frequency_map(stft_kept, stft.times, stft_freqs,
@@ -114,6 +115,7 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
   cmd->add_option("--fmax", args->fmax, "Highest frequency shown, Hz (default fs/2)")
       ->check(sift::cli::NonNegativeNumber);
   cmd->add_flag("--log", args->log_frequency, "Logarithmic frequency axis");
+  sift::cli::add_smooth_options(cmd, args->smooth);
   sift::cli::add_plot_options(cmd, args->plot);
   cmd->callback([args, &g] {
     if (args->hop > args->frame) {

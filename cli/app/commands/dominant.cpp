@@ -50,6 +50,7 @@ struct Args {
   double order_width = 0.0;
   sift::cli::EmdArgs emd;
   sift::cli::SpectrumArgs spectrum;
+  sift::cli::SmoothArgs smooth;  // the HHT picture's map only; the tracks see the spectrum
   std::size_t frame = 1024;
   std::size_t hop = 256;
   std::string output;
@@ -139,9 +140,9 @@ Result hht_track(const sift::io::Channel& ch, std::span<const double> rpm, const
   if (a.plot.wanted()) {
     const bool energy = r.spectrum.value == hht::SpectrumValue::energy;
     map = sift::cli::time_frequency_map(
-        r.spectrum.dense(), r.spectrum.times, r.spectrum.grid.centres(),
-        energy ? plot::ZScale::power_db : plot::ZScale::amplitude_db, a.plot,
-        energy ? "energy (dB)" : "amplitude (dB)");
+        sift::cli::smoothed(r.spectrum.dense(), a.smooth), r.spectrum.times,
+        r.spectrum.grid.centres(), energy ? plot::ZScale::power_db : plot::ZScale::amplitude_db,
+        a.plot, energy ? "energy (dB)" : "amplitude (dB)");
   }
   if (!a.orders.empty()) {
     const auto orders = sift::cli::parse_orders(a.orders, "--orders");
@@ -345,6 +346,7 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
       ->check(sift::cli::Range(2, 1 << 24));
   cmd->add_option("--hop", a->hop, "stft: hop, samples")->check(sift::cli::Range(1, 1 << 24));
   cmd->add_option("-o,--output", a->output, "track.csv | track.npy");
+  sift::cli::add_smooth_options(cmd, a->smooth, "time steps (the HHT picture's map)");
   sift::cli::add_plot_options(cmd, a->plot);
   cmd->callback([cmd, a, &g] { run(cmd, *a, g); });
 }

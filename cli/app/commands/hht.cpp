@@ -33,8 +33,7 @@ struct Args {
   sift::cli::InputArgs in;
   sift::cli::EmdArgs emd;
   sift::cli::SpectrumArgs spectrum;
-  double smooth_time = 0.0;
-  double smooth_freq = 0.0;
+  sift::cli::SmoothArgs smooth;
   bool rpm_manifest = false;
   std::string view;  // time | orders; empty: orders when a shaft speed is given
   double order_max = 20.0;
@@ -159,7 +158,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
     oo.value = r.spectrum.value;
     oo.exclude = a.spectrum.keep_unreliable ? std::uint8_t{0} : hht::kUnreliable;
     const auto o = hht::order_spectrum(r.instantaneous, rpm, oo);
-    const auto m = sift::hht::gaussian_smooth(o.values, a.smooth_time, a.smooth_freq);
+    const auto m = sift::cli::smoothed(o.values, a.smooth);
     if (!a.output.empty()) {
       sift::io::write_table(a.output, map_table("rpm", o.rpm, o.orders, m), prov);
     }
@@ -177,7 +176,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   } else {
     std::vector<double> times = r.spectrum.times;
     for (double& t : times) t += ch.start_time.value_or(0.0);
-    const auto m = sift::hht::gaussian_smooth(r.spectrum.dense(), a.smooth_time, a.smooth_freq);
+    const auto m = sift::cli::smoothed(r.spectrum.dense(), a.smooth);
     if (!a.output.empty()) {
       sift::io::write_table(a.output, map_table("time_s", times, r.spectrum.grid.centres(), m),
                             prov);
@@ -209,12 +208,7 @@ void setup(sift::cli::Command& app, sift::cli::Globals& g) {
   sift::cli::add_input_options(cmd, a->in);
   sift::cli::add_emd_options(cmd, a->emd);
   sift::cli::add_spectrum_options(cmd, a->spectrum);
-  cmd->add_option("--smooth-time", a->smooth_time,
-                  "Gaussian smoothing for display, sigma in time steps (rpm bins)")
-      ->check(sift::cli::Range(0.0, 100.0));
-  cmd->add_option("--smooth-freq", a->smooth_freq,
-                  "Gaussian smoothing for display, sigma in frequency (order) bins")
-      ->check(sift::cli::Range(0.0, 100.0));
+  sift::cli::add_smooth_options(cmd, a->smooth, "time steps (rpm bins)", "frequency (order) bins");
   cmd->add_flag("--rpm-from-manifest", a->rpm_manifest,
                 "The shaft speed from IN.manifest.json (sift simulate) instead of --rpm-column")
       ->excludes("--rpm-column");
