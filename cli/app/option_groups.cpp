@@ -56,9 +56,10 @@ void add_emd_options(Command* cmd, EmdArgs& a, const std::string& method_flag) {
                   "Adaptive masks: repeat each masked extraction on its own IMF this often")
       ->check(Range(0, 16));
   cmd->add_option("--mask-domain", a.mask_domain,
-                  "Order masks: time (masks follow the shaft angle on the samples) or angle "
-                  "(resample to uniform shaft angle, fixed masks there, map back)")
-      ->check(IsMember({"time", "angle"}));
+                  "Order masks: time (masks follow the shaft angle on the samples), angle "
+                  "(resample to uniform shaft angle, fixed masks there, map back; --method emd "
+                  "only) or auto (angle for emd on a shaft turning throughout, time otherwise)")
+      ->check(IsMember({"time", "angle", "auto"}));
   cmd->add_option("--rpm-column", a.rpm_column,
                   "Shaft speed in rpm, a column of IN (or of --rpm-file): what --mask orders:... "
                   "follows");

@@ -272,8 +272,20 @@ hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const 
     throw InputError(fmt::format("--mask {}: the shaft speed has {} values for {} samples", a.mask,
                                  rpm.size(), x.size()));
   }
-  // --mask-domain angle: order masks as fixed masks on the signal resampled to uniform angle.
-  const bool angle = wants_rpm(a) && a.mask_domain == "angle";
+  // Order masks as fixed masks on the signal resampled to uniform angle: --mask-domain angle,
+  // or auto (the default) for plain masked EMD on a shaft that turns throughout, where it
+  // measured better than the time domain (docs/conventions-emd.md#masked-sifting). Ensembles
+  // stay in the time domain: their noise, added on the resampled grid, left the masked IMFs
+  // without the orders (correlation 0.00 with them on the sweep test).
+  const bool turning = std::all_of(rpm.begin(), rpm.end(), [](double r) { return r > 0.0; });
+  if (wants_rpm(a) && a.mask_domain == "angle" && kind != Kind::emd) {
+    throw InputError(
+        fmt::format("--mask-domain angle works with --method emd only (the ensembles' noise on the "
+                    "resampled grid loses the orders); give --mask-domain time for --method {}",
+                    a.method));
+  }
+  const bool angle = wants_rpm(a) && (a.mask_domain == "angle" ||
+                                      (a.mask_domain == "auto" && kind == Kind::emd && turning));
   if (kind == Kind::emd) {
     hht::Decomposition d =
         a.mask.empty() ? hht::emd(x, eo)
@@ -299,19 +311,9 @@ hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const 
       .threads = a.threads,
       .progress = [&bar](std::size_t done, std::size_t) { bar.update(done); },
       .mask = a.mask.empty() ? std::nullopt : std::optional(mask_options(a, fs, rpm))};
-  const auto ensemble = [kind](std::span<const double> y, const hht::EnsembleOptions& eo2) {
-    return kind == Kind::eemd      ? hht::eemd(y, eo2)
-           : kind == Kind::ceemdan ? hht::ceemdan(y, eo2)
-                                   : hht::iceemdan(y, eo2);
-  };
-  hht::Decomposition d =
-      angle ? hht::in_angle_domain(x, *o.mask,
-                                   [&](std::span<const double> y, const hht::MaskOptions& m) {
-                                     hht::EnsembleOptions om = o;
-                                     om.mask = m;
-                                     return ensemble(y, om);
-                                   })
-            : ensemble(x, o);
+  hht::Decomposition d = kind == Kind::eemd      ? hht::eemd(x, o)
+                         : kind == Kind::ceemdan ? hht::ceemdan(x, o)
+                                                 : hht::iceemdan(x, o);
   bar.finish();
   warn_if_suspect(d, g);
   return d;

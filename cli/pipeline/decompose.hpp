@@ -37,9 +37,11 @@ struct EmdArgs {
   double mask_amplitude = 1.0;
   std::size_t mask_refinements = 2;
   std::string mask_rule;  ///< emd | adaptive; empty: emd with --preset emd, adaptive otherwise
-  std::string mask_domain = "time";  ///< order masks: time | angle (MaskOptions::angle_domain)
-  std::string rpm_column;            ///< shaft speed column (of IN, or of rpm_file) for order masks
-  std::string rpm_file;              ///< another file holding the rpm column (same samples as IN)
+  /// Order masks: time | angle (hht::in_angle_domain) | auto (angle for --method emd on a shaft
+  /// that turns throughout, time otherwise).
+  std::string mask_domain = "auto";
+  std::string rpm_column;  ///< shaft speed column (of IN, or of rpm_file) for order masks
+  std::string rpm_file;    ///< another file holding the rpm column (same samples as IN)
   std::size_t ensemble = 100;
   double noise = 0.2;
   std::uint64_t seed = 0;

@@ -91,6 +91,42 @@ TEST(OrderMasks, SeparateTheOrdersOfALinearSweep) {
   ASSERT_EQ(d.cols, 4U);  // time, order 4, order 2, residue
   EXPECT_GE(corr(col(d, 1), r4), 0.95);
   EXPECT_GE(corr(col(d, 2), r2), 0.95);
+
+  // Both domains, named (the default above is the angle domain: a turning shaft, --method emd).
+  // Measured: time 0.9993 / 0.9999, angle 0.9999 / 1.0000 (orders 4 / 2); asserted with the
+  // margin of the worse: time >= 0.998, angle >= 0.9995.
+  for (const auto& [domain, floor] : {std::pair{"time", 0.998}, std::pair{"angle", 0.9995}}) {
+    const std::string out = dir / (std::string(domain) + ".npy");
+    const auto r =
+        run_sift({"emd", both_path, "--channel", "accel_J2-accel_J1", "--mask", "orders:4,2",
+                  "--rpm-column", "rpm", "--mask-domain", domain, "-o", out, "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto e = read_npy(out);
+    EXPECT_GE(corr(col(e, 1), r4), floor) << domain;
+    EXPECT_GE(corr(col(e, 2), r2), floor) << domain;
+  }
+
+  // The ensembles with order masks (time domain), 20 members: the masked IMF takes all the
+  // added noise above its mask, so the noise must be small against the orders. Measured with
+  // noise 0.02: EEMD 0.998 / 0.999, CEEMDAN 0.998 / 0.984 (ICEEMDAN at 0.01: 0.998 / 0.999);
+  // with noise 0.05 EEMD gave 0.944 / 0.887 and 50 members 0.949 / 0.881. Asserted >= 0.95.
+  for (const char* method : {"eemd", "ceemdan", "iceemdan"}) {
+    const std::string out = dir / (std::string(method) + ".npy");
+    const auto r = run_sift({"emd", both_path, "--channel", "accel_J2-accel_J1", "--mask",
+                             "orders:4,2", "--rpm-column", "rpm", "--method", method, "--ensemble",
+                             "20", "--noise", "0.02", "--seed", "1", "-o", out, "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto e = read_npy(out);
+    ASSERT_EQ(e.cols, 4U) << method;
+    EXPECT_GE(corr(col(e, 1), r4), 0.95) << method;
+    EXPECT_GE(corr(col(e, 2), r2), 0.95) << method;
+  }
+  // The angle domain refuses the ensembles (their noise on the resampled grid lost the orders).
+  const auto ens = run_sift({"emd", both_path, "--channel", "accel_J2-accel_J1", "--mask",
+                             "orders:4,2", "--rpm-column", "rpm", "--method", "eemd",
+                             "--mask-domain", "angle", "-o", dir / "x.npy", "--quiet"});
+  EXPECT_EQ(ens.exit_code, 2);
+  EXPECT_THAT(ens.err, HasSubstr("--method emd only"));
 }
 
 TEST(OrderMasks, TheShiftsMarginalPeaksAreTheOrders) {
@@ -144,6 +180,31 @@ TEST(OrderMasks, ClearErrors) {
                              "--rpm-column", "speed", "-o", dir / "o.npy"});
   EXPECT_EQ(col.exit_code, 2);
   EXPECT_FALSE(std::ifstream(dir / "o.npy").good());
+  // A shaft that stops: the angle domain is refused by name, the default (auto) falls back to
+  // the time domain and gives finite IMFs.
+  const std::string stop = dir / "stop.csv";
+  {
+    std::ofstream f(stop);
+    f << "time_s,x,rpm\n";
+    double phi = 0.0;
+    for (int i = 0; i < 2000; ++i) {
+      const double t = i / 1000.0, rpm = t < 1.0 ? 1800.0 * (1.0 - t) : 0.0;
+      phi += 2.0 * 3.141592653589793 * rpm / 60.0 / 1000.0;
+      f << t << ',' << std::cos(2.0 * phi) + 0.3 * std::cos(4.0 * phi) << ',' << rpm << '\n';
+    }
+  }
+  const auto angle =
+      run_sift({"emd", stop, "--channel", "x", "--mask", "orders:4,2", "--rpm-column", "rpm",
+                "--mask-domain", "angle", "-o", dir / "a.npy"});
+  EXPECT_EQ(angle.exit_code, 2);
+  EXPECT_THAT(angle.err, HasSubstr("turning shaft"));
+  const auto fallback = run_sift({"emd", stop, "--channel", "x", "--mask", "orders:4,2",
+                                  "--rpm-column", "rpm", "-o", dir / "a.npy", "--quiet"});
+  ASSERT_EQ(fallback.exit_code, 0) << fallback.err;
+  const auto a = read_npy(dir / "a.npy");
+  for (std::size_t r = 0; r < a.rows; ++r) {
+    for (std::size_t c = 0; c < a.cols; ++c) ASSERT_TRUE(std::isfinite(a.at(r, c)));
+  }
 }
 
 }  // namespace

@@ -7,13 +7,17 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
 
 #include "emd_signals.hpp"
+#include "sift/hht/angle_domain.hpp"
 #include "sift/hht/emd.hpp"
+#include "sift/hht/instantaneous.hpp"
+#include "sift/hht/spectrum.hpp"
 
 namespace {
 
@@ -120,6 +124,84 @@ TEST(OrderMasks, AShaftAtRestGivesFiniteImfs) {
     for (double v : d.imf(k)) ASSERT_TRUE(std::isfinite(v));
   }
   for (double v : d.residual) ASSERT_TRUE(std::isfinite(v));
+}
+
+// The 2 -> 3 shift's case at 954.93 rpm, 2 kHz, 7 s: order 2 4.4 times order 4, and a mode at
+// 350 Hz rung by a clutch event every 2.5 s (0.02 of order 4, decaying in 0.3 s). A masked
+// sifting takes everything above its mask, so without the ceiling the order-4 IMF holds the
+// ringing, whose 286 Hz gap to order 4 swings the IMF's frequency by up to 0.02 x 286 Hz.
+// Measured with the ceiling switched off: 90th percentile of the distance from the order line
+// 1.85 %, marginal peak 63.85 Hz; with it 1.02 % and 63.55 Hz. Asserted: below 1.4 % (half
+// way), the peak within 0.5 % (the 1 % with room), both IMFs' correlations >= 0.999.
+TEST(OrderMasks, TheCeilingKeepsAModeFarAboveOutOfTheFirstImf) {
+  constexpr double fs = 2000.0, rpm = 954.93;
+  const std::size_t n = 14000;
+  std::vector<double> angle(n), o2(n), o4(n), x(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / fs;
+    angle[i] = 2.0 * std::numbers::pi * rpm / 60.0 * t;
+    o2[i] = 4.4 * std::cos(2.0 * angle[i]);
+    o4[i] = std::cos(4.0 * angle[i] + 0.3);
+    const double since = std::fmod(t + 0.5, 2.5);
+    x[i] = o2[i] + o4[i] +
+           0.02 * std::exp(-since / 0.3) * std::sin(2.0 * std::numbers::pi * 350.0 * t);
+  }
+  MaskOptions m;
+  m.orders = {4.0, 2.0};
+  m.shaft_angle = angle;
+  const Decomposition d = mask_emd(x, EmdOptions{}, m);
+  ASSERT_EQ(d.size(), 2U);
+  EXPECT_GE(correlation(column(d, 0), o4, n / 20, n - n / 20), 0.999);
+  EXPECT_GE(correlation(column(d, 1), o2, n / 20, n - n / 20), 0.999);
+  const Instantaneous in = instantaneous(d, {.sample_rate = fs});
+  const double f4 = 4.0 * rpm / 60.0;
+  std::vector<double> dev;
+  for (std::size_t i = n / 20; i < n - n / 20; ++i) {
+    dev.push_back(std::abs(in.frequency(static_cast<Eigen::Index>(i), 0) - f4) / f4);
+  }
+  std::sort(dev.begin(), dev.end());
+  EXPECT_LT(dev[dev.size() * 9 / 10], 0.014);
+  // The marginal spectrum's order-4 peak (0.1 Hz bins), energy-weighted as Fig. 12 reads it.
+  HilbertSpectrumOptions so;
+  so.grid = {0.0, 200.0, 2000};
+  const MarginalSpectrum ms = marginal_spectrum(hilbert_spectrum(in, so));
+  std::size_t best = 0;
+  for (std::size_t b = 0; b < ms.freqs.size(); ++b) {
+    if (ms.freqs[b] > 50.0 && ms.freqs[b] < 80.0 && ms.values[b] > ms.values[best]) best = b;
+    if (!(ms.freqs[best] > 50.0 && ms.freqs[best] < 80.0)) best = b;
+  }
+  EXPECT_NEAR(ms.freqs[best], f4, 0.005 * f4);
+}
+
+// The angle domain on the run-up (1200 -> 3000 rpm): the orders are constant frequencies after
+// resampling, and mapped back the IMFs match the order components as closely as the time
+// domain's (both asserted >= 0.98 / 0.99 as above); a shaft at rest and masks that are not
+// order masks are refused.
+TEST(OrderMasks, TheAngleDomainSeparatesTheRunUpAndRefusesAShaftAtRest) {
+  const RunUp r = run_up(1200.0, 3000.0);
+  std::vector<double> x(kN);
+  for (std::size_t i = 0; i < kN; ++i) x[i] = r.order2[i] + r.order4[i];
+  MaskOptions m;
+  m.orders = {4.0, 2.0};
+  m.shaft_angle = r.angle;
+  const FixedMaskRun run = [](std::span<const double> y, const MaskOptions& f) {
+    EXPECT_TRUE(f.orders.empty());
+    EXPECT_EQ(f.frequencies.size(), 2U);
+    return mask_emd(y, EmdOptions{}, f);
+  };
+  const Decomposition d = in_angle_domain(x, m, run);
+  ASSERT_EQ(d.size(), 2U);
+  EXPECT_GE(mid_corr(column(d, 0), r.order4), 0.98);
+  EXPECT_GE(mid_corr(column(d, 1), r.order2), 0.99);
+  EXPECT_LT(d.reconstruction_error, 1e-12);
+  std::vector<double> still = r.angle;
+  for (std::size_t i = kN / 2; i < kN; ++i) still[i] = still[kN / 2];
+  m.shaft_angle = still;
+  EXPECT_THAT([&] { (void)in_angle_domain(x, m, run); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("one way")));
+  MaskOptions fixed;
+  fixed.frequencies = {0.05};
+  EXPECT_THROW((void)in_angle_domain(x, fixed, run), std::invalid_argument);
 }
 
 TEST(OrderMasks, RefusesAMaskAboveNyquistAndAMismatchedAngle) {
