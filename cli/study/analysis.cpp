@@ -56,6 +56,12 @@ TimeFrequency hht_analysis(std::span<const double> x, const Grid& g, const EmdAr
   const double df = g.hht_bin_hz > 0.0 ? g.hht_bin_hz : g.fs / static_cast<double>(g.frame);
   sa.bins = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(g.fmax / df)));
   sa.decimate = g.hop;
+  // Each sample spread over the bins its frequency passes on the way to the next: an IMF that
+  // holds two orders swings through about ten bins per beat, faster than one bin a sample, and
+  // where the beat's period is near a whole number of samples every cycle of a step skips the
+  // same bins, so the step shows zero cells and the map vertical stripes (--keep-unreliable
+  // leaves them: they are not flagged samples).
+  sa.spread = true;
   io::Channel ch;
   ch.name = label;
   ch.sample_rate = g.fs;
