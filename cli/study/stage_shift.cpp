@@ -252,7 +252,7 @@ void report_shift(Context& c, const Sequence& q, const ShiftMaps& s) {
       "amplitude is largest. The HHT tracks above sit at {:.1f} Hz (EMD), against the {:.1f} Hz "
       "that the two-tone formula predicts; adding noise (EEMD, ICEEMDAN) does not split the "
       "pair. So the paper's \"32 Hz and 64 Hz\" is what the STFT shows; the plain HHT shows a "
-      "dominant frequency biased upwards from order 2 and order 4 only as a weak second peak.",
+      "dominant frequency biased upwards from order 2 and order 4 at most as a shoulder.",
       w.ratio, w.bottom, w.top, track_mode(s.maps[1].track_f, 0.5), w.top));
   const TimeFrequency& om = s.maps.back();
   const std::vector<double> mp = strongest_peaks(om.freqs, om.marginal, g.band_lo, g.band_hi, 2);

@@ -55,16 +55,28 @@ std::vector<double> column(const Decomposition& d, std::size_t k) {
   return {c.begin(), c.end()};
 }
 
-TEST(OrderMasks, SeparateTwoOrdersThatPlainEmdMixes) {
-  const RunUp r = run_up(1200.0, 3000.0);
+// The run-up's two orders summed.
+std::vector<double> both_orders(const RunUp& r) {
   std::vector<double> x(kN);
   for (std::size_t i = 0; i < kN; ++i) x[i] = r.order2[i] + r.order4[i];
-  const Decomposition plain = emd(x);
-  EXPECT_LT(mid_corr(column(plain, 0), r.order4), 0.9) << "plain EMD already separates them";
+  return x;
+}
 
+// Masks that follow orders 4 and 2 along the run-up.
+MaskOptions order_masks(const RunUp& r) {
   MaskOptions m;
   m.orders = {4.0, 2.0};
   m.shaft_angle = r.angle;
+  return m;
+}
+
+TEST(OrderMasks, SeparateTwoOrdersThatPlainEmdMixes) {
+  const RunUp r = run_up(1200.0, 3000.0);
+  const std::vector<double> x = both_orders(r);
+  const Decomposition plain = emd(x);
+  EXPECT_LT(mid_corr(column(plain, 0), r.order4), 0.9) << "plain EMD already separates them";
+
+  const MaskOptions m = order_masks(r);
   const Decomposition d = mask_emd(x, EmdOptions{}, m);
   ASSERT_EQ(d.size(), 2U);
   EXPECT_GE(mid_corr(column(d, 0), r.order4), 0.98);
@@ -76,11 +88,8 @@ TEST(OrderMasks, RefinementIsWhatCleansTheWeakOrder) {
   // Without refinement the strong order 2 leaks into the order-4 IMF; the refinements take it
   // back out (the reason they are on by default).
   const RunUp r = run_up(1200.0, 3000.0);
-  std::vector<double> x(kN);
-  for (std::size_t i = 0; i < kN; ++i) x[i] = r.order2[i] + r.order4[i];
-  MaskOptions m;
-  m.orders = {4.0, 2.0};
-  m.shaft_angle = r.angle;
+  const std::vector<double> x = both_orders(r);
+  MaskOptions m = order_masks(r);
   m.refinements = 0;
   const double once = mid_corr(column(mask_emd(x, EmdOptions{}, m), 0), r.order4);
   m.refinements = 2;
@@ -179,11 +188,8 @@ TEST(OrderMasks, TheCeilingKeepsAModeFarAboveOutOfTheFirstImf) {
 // order masks are refused.
 TEST(OrderMasks, TheAngleDomainSeparatesTheRunUpAndRefusesAShaftAtRest) {
   const RunUp r = run_up(1200.0, 3000.0);
-  std::vector<double> x(kN);
-  for (std::size_t i = 0; i < kN; ++i) x[i] = r.order2[i] + r.order4[i];
-  MaskOptions m;
-  m.orders = {4.0, 2.0};
-  m.shaft_angle = r.angle;
+  const std::vector<double> x = both_orders(r);
+  MaskOptions m = order_masks(r);
   const FixedMaskRun run = [](std::span<const double> y, const MaskOptions& f) {
     EXPECT_TRUE(f.orders.empty());
     EXPECT_EQ(f.frequencies.size(), 2U);
