@@ -11,6 +11,7 @@
 
 #include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
+#include "sift/hht/angle_domain.hpp"
 #include "sift/hht/emd.hpp"
 #include "sift/hht/presets.hpp"
 #include "sift/io/progress.hpp"
@@ -203,6 +204,16 @@ hht::MaskOptions mask_options(const EmdArgs& a, double fs, std::span<const doubl
       }
     }
     m.max_imfs = m.orders.size();
+    if (a.mask_domain == "angle") {
+      for (std::size_t i = 1; i < n; ++i) {
+        if (!(rpm[i] > 0.0) || !(rpm[i - 1] > 0.0)) {
+          throw InputError(fmt::format(
+              "--mask-domain angle: the shaft speed is {} rpm at sample {}; the angle domain "
+              "needs a turning shaft throughout (use --mask-domain time)",
+              rpm[rpm[i] > 0.0 ? i - 1 : i], rpm[i] > 0.0 ? i - 1 : i));
+        }
+      }
+    }
     return m;
   }
   for (double hz : mask_numbers(a.mask, spec, "a frequency above 0 Hz")) {
@@ -279,9 +290,28 @@ hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a, const 
     throw InputError(fmt::format("--mask {}: the shaft speed has {} values for {} samples", a.mask,
                                  rpm.size(), x.size()));
   }
+  // Order masks as fixed masks on the signal resampled to uniform angle: --mask-domain angle,
+  // or auto (the default) for plain masked EMD on a shaft that turns throughout, where it
+  // measured better than the time domain (docs/conventions-emd.md#masked-sifting). Ensembles
+  // stay in the time domain: their noise, added on the resampled grid, left the masked IMFs
+  // without the orders (correlation 0.00 with them on the sweep test).
+  const bool turning = std::all_of(rpm.begin(), rpm.end(), [](double r) { return r > 0.0; });
+  if (wants_rpm(a) && a.mask_domain == "angle" && kind != Kind::emd) {
+    throw InputError(
+        fmt::format("--mask-domain angle works with --method emd only (the ensembles' noise on the "
+                    "resampled grid loses the orders); give --mask-domain time for --method {}",
+                    a.method));
+  }
+  const bool angle = wants_rpm(a) && (a.mask_domain == "angle" ||
+                                      (a.mask_domain == "auto" && kind == Kind::emd && turning));
   if (kind == Kind::emd) {
     hht::Decomposition d =
-        a.mask.empty() ? hht::emd(x, eo) : hht::mask_emd(x, eo, mask_options(a, fs, rpm));
+        a.mask.empty() ? hht::emd(x, eo)
+        : angle        ? hht::in_angle_domain(x, mask_options(a, fs, rpm),
+                                              [&eo](std::span<const double> y, const hht::MaskOptions& m) {
+                                         return hht::mask_emd(y, eo, m);
+                                       })
+                       : hht::mask_emd(x, eo, mask_options(a, fs, rpm));
     warn_if_suspect(d, g);
     return d;
   }
@@ -316,6 +346,10 @@ hht::InstantaneousOptions instantaneous_options(const SpectrumArgs& a, double fs
   }
   o.sample_rate = fs;
   return o;
+}
+
+fft::RowMatrix<double> smoothed(const fft::RowMatrix<double>& map, const SmoothArgs& a) {
+  return a.wanted() ? hht::gaussian_smooth(map, a.time, a.freq) : map;
 }
 
 hht::HilbertSpectrumOptions spectrum_options(const SpectrumArgs& a, std::size_t n) {
