@@ -13,6 +13,10 @@ option(SIFT_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(SIFT_WERROR "Treat compiler warnings as errors" OFF)
 option(SIFT_INSTALL "Generate install and export rules" ${PROJECT_IS_TOP_LEVEL})
 option(SIFT_CCACHE "Compile through ccache when it is installed" ${PROJECT_IS_TOP_LEVEL})
+# The Python package (python/): AUTO builds it when the CLI is built and pybind11 and the
+# Python development files are found; ON requires them; OFF skips it.
+set(SIFT_BUILD_PYTHON AUTO CACHE STRING "Build the Python package sift (AUTO, ON, OFF)")
+set_property(CACHE SIFT_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
 
 # ccache keeps its cache outside the build tree (~/.cache/ccache), so that a fresh clone (CI)
 # recompiles only what changed since the last build of any clone.
@@ -76,6 +80,10 @@ if(SIFT_BUILD_TESTS)
   enable_testing()
   find_package(GTest 1.12 REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(NOT SIFT_BUILD_PYTHON STREQUAL "OFF")
+  add_subdirectory(python)
 endif()
 
 if(SIFT_BUILD_FUZZERS)

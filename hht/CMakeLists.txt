@@ -13,3 +13,7 @@ sift_target_warnings(sift_hht)
 # No contraction of a * b + c into FMA, even where a clone's target (AVX-512) or the user's
 # -march has FMA: every kernel path then gives the same bits (docs/performance.md).
 target_compile_options(sift_hht PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+# Eigen's own OpenMP parallelism (its matrix products) off: the ensembles parallelise over
+# members themselves, and two decompositions running at once in two threads of one process (the
+# Python bindings release the GIL) were 5x slower with Eigen's thread pool competing for cores.
+target_compile_definitions(sift_hht PRIVATE EIGEN_DONT_PARALLELIZE)

@@ -132,6 +132,38 @@ void warn_if_suspect(const hht::Decomposition& d, const Globals& g) {
   }
 }
 
+nlohmann::json decomposition_summary(const hht::Decomposition& d) {
+  nlohmann::json imfs = nlohmann::json::array();
+  for (std::size_t k = 0; k < d.stats.size(); ++k) {
+    const auto& s = d.stats[k];
+    const std::size_t extrema = s.maxima + s.minima;
+    const std::size_t gap =
+        extrema > s.zero_crossings ? extrema - s.zero_crossings : s.zero_crossings - extrema;
+    imfs.push_back({{"imf", k + 1},
+                    {"siftings", s.siftings},
+                    {"stop", std::string(hht::to_string(s.stop))},
+                    {"converged", s.converged},
+                    {"maxima", s.maxima},
+                    {"minima", s.minima},
+                    {"zero_crossings", s.zero_crossings},
+                    {"is_imf", gap <= 1},
+                    {"energy_share", s.energy_share}});
+  }
+  return {{"imf_count", d.size()},
+          {"stop", std::string(hht::to_string(d.stop))},
+          {"all_converged", d.all_converged()},
+          {"orthogonality_index", d.orthogonality_index},
+          {"orthogonality_index_definition",
+           "Huang et al. 1998: sum_{j!=k} <c_j,c_k> / sum x^2 over IMFs and residue (signed)"},
+          {"orthogonality_emdm", d.orthogonality_emdm},
+          {"orthogonality_emdm_definition",
+           "emd.m io(): 0.5 sum_{j!=k} |<c_j,c_k>| / sum x^2 over IMFs and residue"},
+          {"energy_leak", d.energy_leak},
+          {"non_imfs", d.non_imfs},
+          {"reconstruction_error", d.reconstruction_error},
+          {"imfs", imfs}};
+}
+
 namespace {
 
 constexpr std::string_view kOrders = "orders:";

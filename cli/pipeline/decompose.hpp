@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>
@@ -57,6 +58,12 @@ void warn_if_suspect(const hht::Decomposition& d, const Globals& g);
 [[nodiscard]] hht::Decomposition decompose(std::span<const double> x, const EmdArgs& a,
                                            const Globals& g, double fs = 1.0,
                                            std::span<const double> rpm = {});
+
+/// The decomposition's diagnostics as `sift emd --summary` writes them (and sift.emd's
+/// Decomposition.stats): imf_count, stop, all_converged, the orthogonality indices with their
+/// definitions, energy_leak, non_imfs, reconstruction_error and "imfs", one object per IMF
+/// (imf, siftings, stop, converged, maxima, minima, zero_crossings, is_imf, energy_share).
+[[nodiscard]] nlohmann::json decomposition_summary(const hht::Decomposition& d);
 
 /// Whether the arguments ask for order-tracked masks (and so for a shaft speed).
 [[nodiscard]] bool wants_rpm(const EmdArgs& a) noexcept;

@@ -32,43 +32,17 @@ struct Args {
 
 nlohmann::json summary_json(const hht::Decomposition& d, const Args& a, std::size_t n, double fs,
                             double seconds, const sift::io::Provenance& p) {
-  nlohmann::json imfs = nlohmann::json::array();
-  for (std::size_t k = 0; k < d.stats.size(); ++k) {
-    const auto& s = d.stats[k];
-    imfs.push_back({{"imf", k + 1},
-                    {"siftings", s.siftings},
-                    {"stop", std::string(hht::to_string(s.stop))},
-                    {"converged", s.converged},
-                    {"maxima", s.maxima},
-                    {"minima", s.minima},
-                    {"zero_crossings", s.zero_crossings},
-                    {"is_imf", (s.maxima + s.minima > s.zero_crossings
-                                    ? s.maxima + s.minima - s.zero_crossings
-                                    : s.zero_crossings - s.maxima - s.minima) <= 1},
-                    {"energy_share", s.energy_share}});
-  }
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [k, v] : p.parameters) params[k] = v;
-  return {{"input", a.in.path},
-          {"method", a.emd.method},
-          {"preset", a.emd.preset},
-          {"samples", n},
-          {"sample_rate", fs},
-          {"imf_count", d.size()},
-          {"stop", std::string(hht::to_string(d.stop))},
-          {"all_converged", d.all_converged()},
-          {"orthogonality_index", d.orthogonality_index},
-          {"orthogonality_index_definition",
-           "Huang et al. 1998: sum_{j!=k} <c_j,c_k> / sum x^2 over IMFs and residue (signed)"},
-          {"orthogonality_emdm", d.orthogonality_emdm},
-          {"orthogonality_emdm_definition",
-           "emd.m io(): 0.5 sum_{j!=k} |<c_j,c_k>| / sum x^2 over IMFs and residue"},
-          {"energy_leak", d.energy_leak},
-          {"non_imfs", d.non_imfs},
-          {"reconstruction_error", d.reconstruction_error},
-          {"elapsed_s", seconds},
-          {"imfs", imfs},
-          {"provenance", {{"command_line", p.command_line}, {"parameters", params}}}};
+  nlohmann::json j = sift::cli::decomposition_summary(d);
+  j.update({{"input", a.in.path},
+            {"method", a.emd.method},
+            {"preset", a.emd.preset},
+            {"samples", n},
+            {"sample_rate", fs},
+            {"elapsed_s", seconds},
+            {"provenance", {{"command_line", p.command_line}, {"parameters", params}}}});
+  return j;
 }
 
 void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals& g) {
