@@ -345,3 +345,5 @@ def write(path: str, data, fs: float = 0.0, *, names: Optional[Sequence[str]] = 
         names = ["time_s"] + list(names)
         columns = [np.arange(len(columns[0])) / float(fs)] + columns
     _sift.write(str(path), list(names), columns, float(fs), bool(nan_is_missing), command_line)
+
+from . import sim  # noqa: E402  (sift.sim: the powertrain simulator)

@@ -9,5 +9,6 @@ namespace sift::python {
 void bind_fft(pybind11::module_& m);
 void bind_hht(pybind11::module_& m);
 void bind_io(pybind11::module_& m);
+void bind_sim(pybind11::module_& m);
 
 }  // namespace sift::python

@@ -28,4 +28,5 @@ PYBIND11_MODULE(_sift, m) {
   sift::python::bind_fft(m);
   sift::python::bind_hht(m);
   sift::python::bind_io(m);
+  sift::python::bind_sim(m);
 }

@@ -4,6 +4,7 @@
 #   fft/ includes nothing of hht/, sim/, cli/;  hht/ nothing of sim/, cli/;  sim/ nothing of fft/, hht/, cli/;
 #   cli/io/ nothing of Sift's libraries, plot, pipeline, study, app; cli/plot/ nothing above io;
 #   cli/pipeline/ nothing of study/, app/; cli/study/ nothing of app/;
+#   python/ (the bindings) sits beside study, on pipeline: nothing of study/, app/, CLI11;
 #   no public header (*/include/**) includes fftw3.h, a SUNDIALS header, sndfile.h or cairo;
 #   fftw3.h appears in one source file of fft/ only; SUNDIALS headers appear only in sim/src/cvode/,
 #   and CVODE's own (cvode/cvode*.h) in one source file there (the integrator);
@@ -37,6 +38,7 @@ scan(cli/io "[<\"](${above_io_re}|cairo|fftw3|${sundials_re})")
 scan(cli/plot "[<\"](sift/(fft|hht|sim)/|pipeline/|study/|app/|CLI/|sndfile|fftw3|${sundials_re})")
 scan(cli/pipeline "[<\"](study/|app/|CLI/|cairo|sndfile|fftw3|${sundials_re})")
 scan(cli/study "[<\"](app/|CLI/|cairo|sndfile|fftw3|${sundials_re})")
+scan(python "[<\"](study/|app/|CLI/|cairo|sndfile|fftw3|${sundials_re})")
 
 file(GLOB_RECURSE public_headers ${ROOT}/*/include/*.hpp ${ROOT}/*/include/*.h
      ${ROOT}/cli/*/include/*.hpp)

@@ -13,6 +13,7 @@
 #include "app/option_groups.hpp"
 #include "pipeline/inputs.hpp"
 #include "pipeline/powertrain_config.hpp"
+#include "pipeline/simulation.hpp"
 #include "sift/io/writers.hpp"
 #include "sift/sim/dual_clutch.hpp"
 
@@ -30,52 +31,30 @@ struct Args {
   bool shapes = false;
 };
 
-/// JSON number or null (rigid/overdamped modes have no finite paper ratio).
-json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals& g) {
-  sim::dual_clutch::Parameters p = sift::cli::load_powertrain(a.powertrain.config);
-  sift::cli::apply_absorber(a.absorber, p);
-  const sim::InertiaVariant variant = sift::cli::variant_of(a.powertrain.variant);
-  const auto gears = sift::cli::parse_gears(a.gear, p, "--gear");
-  json out = {{"variant", sift::cli::variant_name(variant)},
-              {"config", sift::cli::powertrain_source(a.powertrain.config)},
-              {"gears", json::array()}};
-  for (const int gear : gears) {
-    const sim::Network net = sim::dual_clutch::gear_network(p, gear);
-    const sim::LinearModel lin = sim::assemble(net, {.variant = variant, .rpm = a.rpm});
-    const auto modes = sim::modes(lin);
-    json jg = {{"gear", gear}, {"dofs", lin.dofs}, {"modes", json::array()}};
-    if (!a.json) {
-      fmt::print("gear {} ({} variant); DOFs {}\n", gear, sift::cli::variant_name(variant),
-                 fmt::join(lin.dofs, " "));
-      fmt::print("{:>4} {:>12} {:>10} {:>10} {:>13} {:>13}\n", "mode", "freq_Hz", "-Re/Im_%",
-                 "-Re/|l|_%", "Re(l)_1/s", "Im(l)_rad/s");
-    }
+  const sift::cli::ModesReport r = sift::cli::modes_report(a.powertrain, a.absorber, a.gear, a.rpm);
+  if (a.json) {
+    json out = r.json;
+    out["provenance"] = sift::io::to_json(sift::cli::provenance(cmd, g));
+    fmt::print("{}\n", out.dump(2));
+    return;
+  }
+  for (const sift::cli::GearModes& gm : r.gears) {
+    const sim::LinearModel& lin = gm.model;
+    const auto& modes = gm.modes;
+    fmt::print("gear {} ({} variant); DOFs {}\n", gm.gear, r.variant, fmt::join(lin.dofs, " "));
+    fmt::print("{:>4} {:>12} {:>10} {:>10} {:>13} {:>13}\n", "mode", "freq_Hz", "-Re/Im_%",
+               "-Re/|l|_%", "Re(l)_1/s", "Im(l)_rad/s");
     for (std::size_t k = 0; k < modes.size(); ++k) {
       const sim::Mode& m = modes[k];
-      json shape = json::object();
-      for (std::size_t d = 0; d < lin.dofs.size(); ++d) {
-        const auto v = m.shape(static_cast<Eigen::Index>(d));
-        shape[lin.dofs[d]] = {v.real(), v.imag()};
-      }
-      jg["modes"].push_back({{"mode", k + 1},
-                             {"frequency_hz", m.frequency},
-                             {"damping_paper", finite_or_null(m.damping_paper)},
-                             {"damping", m.damping},
-                             {"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},
-                             {"rigid", m.rigid},
-                             {"shape", shape}});
-      if (!a.json) {
-        const std::string paper = m.rigid ? "-"
-                                  : std::isfinite(m.damping_paper)
-                                      ? fmt::format("{:.3f}", 100.0 * m.damping_paper)
-                                      : "inf";
-        fmt::print("{:>4} {:>12.4f} {:>10} {:>10.3f} {:>13.5g} {:>13.5g}\n", k + 1, m.frequency,
-                   paper, 100.0 * m.damping, m.eigenvalue.real(), m.eigenvalue.imag());
-      }
+      const std::string paper = m.rigid ? "-"
+                                : std::isfinite(m.damping_paper)
+                                    ? fmt::format("{:.3f}", 100.0 * m.damping_paper)
+                                    : "inf";
+      fmt::print("{:>4} {:>12.4f} {:>10} {:>10.3f} {:>13.5g} {:>13.5g}\n", k + 1, m.frequency,
+                 paper, 100.0 * m.damping, m.eigenvalue.real(), m.eigenvalue.imag());
     }
-    if (!a.json && a.shapes) {
+    if (a.shapes) {
       fmt::print("mode shapes (largest entry 1; real part, |imag| < 0.01 unless shown):\n{:>6}",
                  "dof");
       for (std::size_t k = 0; k < modes.size(); ++k) fmt::print(" {:>10}", k + 1);
@@ -93,12 +72,7 @@ void run(const Args& a, const sift::cli::Command* cmd, const sift::cli::Globals&
         fmt::print("\n");
       }
     }
-    if (!a.json) fmt::print("\n");
-    out["gears"].push_back(std::move(jg));
-  }
-  if (a.json) {
-    out["provenance"] = sift::io::to_json(sift::cli::provenance(cmd, g));
-    fmt::print("{}\n", out.dump(2));
+    fmt::print("\n");
   }
 }
 
