@@ -28,7 +28,7 @@ __version__ = _sift.__version__
 
 __all__ = [
     "Decomposition", "Signal", "emd", "emd_defaults", "stft", "istft", "welch", "hilbert",
-    "instantaneous", "hilbert_spectrum", "marginal", "dominant", "read", "write",
+    "instantaneous", "hilbert_spectrum", "marginal", "dominant", "read", "write", "sim",
 ]
 
 METHODS = ("emd", "eemd", "ceemdan", "iceemdan")

@@ -178,8 +178,9 @@ def finished(outdir: Path, src: Path, analyses: Sequence[str]) -> Optional[Dict]
 def write_summary(outdir: Path, rows: Iterable[Dict]) -> Path:
     rows = sorted(rows, key=lambda r: r["file"])
     fixed = ["file", "duration_s", "sample_rate_hz", "dominant_hz"]
-    extra = sorted({k for r in rows for k in r} - set(fixed) - {"error", "analyses", "channel"},
-                   key=lambda k: (not k.startswith("band_"), k))
+    extra = []  # bands in --bands order, then orders, as the rows hold them
+    for r in rows:
+        extra += [k for k in r if k not in fixed + extra + ["error", "analyses", "channel"]]
     columns = fixed + extra + ["error"]
     text = io.StringIO()
     w = csv.DictWriter(text, columns, extrasaction="ignore", lineterminator="\n")
