@@ -6,7 +6,6 @@ and sift.batch on 1 and 2 workers. Run with the build's package on the path:
 """
 
 import os
-import subprocess
 import sys
 import tempfile
 import threading
@@ -34,23 +33,20 @@ def signal(n, seed):
     return np.sin(2 * np.pi * 120 * t) + 0.5 * np.sin(2 * np.pi * 13 * t) + 0.1 * rng.standard_normal(n)
 
 
-def overhead(n=100_000):
+def overhead(n=100_000, repeat=20):
+    """Wall time of the sift.emd call against the decomposition inside it (summary elapsed_s,
+    timed in C++ around the same cli::decompose the program runs), call by call: what the
+    binding adds (argument checks, views, the summary) whatever else the machine is doing."""
     x = signal(n, 1)
-    call = best(lambda: sift.emd(x, 1e4))
-    # The kernel alone: the decomposition time `sift emd --summary` measures (elapsed_s).
-    with tempfile.TemporaryDirectory() as d:
-        src = Path(d) / "x.npy"
-        sift.write(src, {"x": x}, 1e4)
-        kernel = []
-        for _ in range(5):
-            subprocess.run([os.environ.get("SIFT_CLI", "build/release/bin/sift"), "--quiet", "emd",
-                            str(src), "-o", str(Path(d) / "o.npy"), "--summary",
-                            str(Path(d) / "s.json")], check=True)
-            import json
-            kernel.append(json.loads((Path(d) / "s.json").read_text())["elapsed_s"])
-    k = min(kernel)
-    print(f"emd of {n} samples: sift.emd {call * 1e3:.1f} ms, CLI kernel {k * 1e3:.1f} ms, "
-          f"overhead {100 * (call - k) / k:+.1f} %")
+    shares = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        d = sift.emd(x, 1e4)
+        wall = time.perf_counter() - t0
+        shares.append((wall - d.summary["elapsed_s"]) / d.summary["elapsed_s"])
+    k = d.summary["elapsed_s"]
+    print(f"emd of {n} samples: decomposition {k * 1e3:.1f} ms; binding overhead median "
+          f"{100 * float(np.median(shares)):.3f} %, max {100 * max(shares):.3f} % of it")
 
 
 def threads(n=100_000):

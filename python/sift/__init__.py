@@ -51,7 +51,7 @@ class Decomposition:
              is_imf (extrema and zero crossings differ by at most one), energy_share.
     summary  the decomposition's diagnostics as --summary writes them: imf_count, stop,
              all_converged, orthogonality_index, orthogonality_emdm, energy_leak, non_imfs,
-             reconstruction_error.
+             reconstruction_error, and elapsed_s (the decomposition alone, s, GIL released).
     fs       the sample rate, Hz.
     """
 

@@ -3,6 +3,7 @@
 // defaults and the same bits as `sift emd`), instantaneous attributes, Hilbert and marginal
 // spectra and dominant-frequency tracks. The GIL is released while the libraries compute.
 #include <Eigen/Core>
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -101,15 +102,20 @@ py::dict emd(const py::handle& x_in, double fs, const py::handle& rpm_in, const 
   cli::check_decomposition_memory(static_cast<std::size_t>(x.size()), a, "x");
   const cli::Globals quiet{.quiet = true, .command_line = {}};
   auto d = std::make_shared<hht::Decomposition>();
+  double seconds = 0.0;
   {
     py::gil_scoped_release release;
     const std::span<const double> r = rpm ? span_of(*rpm) : std::span<const double>{};
+    const auto t0 = std::chrono::steady_clock::now();
     *d = cli::decompose(span_of(x), a, quiet, fs, r);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   py::dict out;
   out["imfs"] = imf_rows(d, d->imfs);
   out["residue"] = view<double>(d, d->residual.data(), {d->residual.size()}, {1});
-  out["summary"] = cli::decomposition_summary(*d).dump();
+  nlohmann::json summary = cli::decomposition_summary(*d);
+  summary["elapsed_s"] = seconds;  // the decomposition alone, as sift emd --summary times it
+  out["summary"] = summary.dump();
   return out;
 }
 
