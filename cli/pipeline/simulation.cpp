@@ -6,12 +6,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <numbers>
+#include <utility>
 
 #include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
+#include "sift/io/limits.hpp"
 #include "sift/io/progress.hpp"
 #include "sift/io/writers.hpp"
 #include "sift/sim/dual_clutch.hpp"
+#include "sift/sim/modes.hpp"
 #include "sift/sim/simulate.hpp"
 
 namespace sift::cli {
@@ -288,6 +293,57 @@ Simulation simulate_trace(const SimulationArgs& a, const std::string& path, cons
   out.events = r.events.size();
   out.channels = file_channels.size();
   return out;
+}
+
+FrfTable frf_table(const FrfArgs& a) {
+  if (!(a.fmax > a.fmin)) {
+    throw InputError(fmt::format("--fmin {} must be below --fmax {}", a.fmin, a.fmax));
+  }
+  if (a.points < 2) throw InputError(fmt::format("--points {}: at least 2", a.points));
+  if (a.quantity != "angle" && a.quantity != "velocity" && a.quantity != "acceleration") {
+    throw InputError(
+        fmt::format("--quantity '{}': use angle, velocity or acceleration", a.quantity));
+  }
+  // The frequencies, the response and the five columns written (--points is range-checked).
+  io::check_memory(static_cast<double>(a.points) * 8.0 * 8.0, fmt::format("--points {}", a.points),
+                   "give fewer --points");
+  sim::dual_clutch::Parameters p = load_powertrain(a.powertrain.config);
+  apply_absorber(a.absorber, p);
+  const auto gears = parse_gears(a.gear, p, "--gear");
+  if (gears.size() != 1) throw InputError("--gear: give one gear for frf");
+  const sim::InertiaVariant variant = variant_of(a.powertrain.variant);
+  const sim::LinearModel lin = sim::assemble(sim::dual_clutch::gear_network(p, gears.front()),
+                                             {.variant = variant, .rpm = a.rpm});
+  const sim::Coordinate out = parse_coordinate(a.output_coordinate);
+  for (const std::string* name : {&a.input, &out.a, &out.b}) {
+    if (name->empty()) continue;
+    const auto& known = lin.node_names;
+    if (std::find(known.begin(), known.end(), *name) == known.end()) {
+      throw InputError(fmt::format("node '{}' is not in the gear {} model (nodes: {})", *name,
+                                   gears.front(), fmt::join(known, ", ")));
+    }
+  }
+  std::vector<double> f(a.points);
+  for (std::size_t k = 0; k < a.points; ++k) {
+    const double u = static_cast<double>(k) / static_cast<double>(a.points - 1);
+    f[k] = a.log ? a.fmin * std::pow(a.fmax / a.fmin, u) : a.fmin + (a.fmax - a.fmin) * u;
+  }
+  f.back() = a.fmax;
+  const sim::Response q = a.quantity == "velocity"       ? sim::Response::velocity
+                          : a.quantity == "acceleration" ? sim::Response::acceleration
+                                                         : sim::Response::angle;
+  const auto h = sim::frf(lin, a.input, out, f, q);
+  io::Table t;
+  t.names = {"freq_hz", "magnitude", "phase_deg", "real", "imag"};
+  t.columns.assign(5, {});
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    t.columns[0].push_back(f[k]);
+    t.columns[1].push_back(std::abs(h[k]));
+    t.columns[2].push_back(std::arg(h[k]) * 180.0 / std::numbers::pi);
+    t.columns[3].push_back(h[k].real());
+    t.columns[4].push_back(h[k].imag());
+  }
+  return {std::move(t), gears.front()};
 }
 
 }  // namespace sift::cli

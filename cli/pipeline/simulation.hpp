@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// The powertrain runs of `sift simulate sweep|shift|sequence|steady` and `sift modes`, shared
-// with sift.sim in Python: the scenario's options, the trace as a table of named channels and the
-// manifest that describes it; the modes per gear. The commands print or write them; the Python
-// package returns them.
+// The powertrain runs of `sift simulate sweep|shift|sequence|steady`, `sift modes` and `sift frf`,
+// shared with sift.sim in Python: the scenario's options, the trace as a table of named channels
+// and the manifest that describes it; the modes per gear. The commands print or write them; the
+// Python package returns them.
 #pragma once
 
 #include <cstddef>
@@ -73,5 +73,27 @@ struct ModesReport {
 [[nodiscard]] ModesReport modes_report(const PowertrainArgs& powertrain,
                                        const AbsorberArgs& absorber, const std::string& gear,
                                        double rpm);
+
+/// The options of `sift frf`, with the program's defaults.
+struct FrfArgs {
+  PowertrainArgs powertrain;
+  AbsorberArgs absorber;
+  std::string gear = "3";
+  std::string input = "J1";                 ///< node where the harmonic torque acts
+  std::string output_coordinate = "J2-J1";  ///< NODE or NODE-NODE
+  std::string quantity = "angle";           ///< angle | velocity | acceleration
+  double fmin = 1.0;                        ///< Hz
+  double fmax = 1000.0;                     ///< Hz
+  std::size_t points = 1000;
+  bool log = false;
+  double rpm = 1500.0;  ///< where an rpm-following absorber is tuned
+};
+/// The response H(f) as `sift frf` writes it: freq_hz, magnitude, phase_deg, real, imag (units
+/// rad/(N m), or per s, s^2), for the gear chosen.
+struct FrfTable {
+  io::Table table;
+  int gear = 0;
+};
+[[nodiscard]] FrfTable frf_table(const FrfArgs& a);
 
 }  // namespace sift::cli

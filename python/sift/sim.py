@@ -2,6 +2,8 @@
 """The DCT powertrain simulator (sift::sim) from Python, through the code of ``sift simulate``
 and ``sift modes``: the same defaults, the same channels, the same manifest.
 
+Functions: sweep, shift, sequence, steady (time simulations), modes, frf.
+
 Each scenario returns (columns, manifest): columns a dict of 1-D float64 arrays named as the
 CLI's trace columns (time_s, theta_/omega_/accel_<dof> in rad, rad/s, rad/s^2, twist_*,
 torque_* in N m, slip_*, rpm), manifest the dict ``sift simulate`` writes to
@@ -77,3 +79,16 @@ def modes(gear="all", variant: str = "consistent", rpm: float = 1500.0,
         g["damping_paper"] = np.array([np.nan if m["damping_paper"] is None
                                        else m["damping_paper"] for m in g["modes"]])
     return report
+
+
+def frf(gear=3, input: str = "J1", output: str = "J2-J1", quantity: str = "angle",
+        fmin: float = 1.0, fmax: float = 1000.0, points: int = 1000, log: bool = False,
+        **options) -> Dict[str, np.ndarray]:
+    """The frequency response output / input torque in one gear, as ``sift frf``: a dict of
+    the CLI's columns freq_hz, magnitude, phase_deg, real, imag (rad/(N m) for an angle; per s
+    and s^2 for velocity and acceleration). input a node (J1, ...), output NODE or NODE-NODE;
+    fmin < fmax in Hz, points >= 2, log spacing or linear; rpm tunes an rpm-following
+    absorber."""
+    return dict(_sift.frf(dict(gear=str(gear), input=input, output=output, quantity=quantity,
+                               fmin=float(fmin), fmax=float(fmax), points=int(points),
+                               log=bool(log), **options)))

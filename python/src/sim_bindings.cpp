@@ -96,10 +96,54 @@ std::string modes(const std::string& gear, double rpm, const py::dict& kwargs) {
   return r.json.dump();
 }
 
+const Setters<cli::FrfArgs>& frf_setters() {
+  static const Setters<cli::FrfArgs> s = [] {
+    Setters<cli::FrfArgs> m;
+    const auto pt = powertrain_setters<SimulationArgs>();
+    for (const auto& [key, set] : pt) {
+      m[key] = [set = set](cli::FrfArgs& a, const py::handle& v) {
+        SimulationArgs carrier;  // the powertrain setters write into a SimulationArgs
+        carrier.powertrain = a.powertrain;
+        carrier.absorber = a.absorber;
+        set(carrier, v);
+        a.powertrain = carrier.powertrain;
+        a.absorber = carrier.absorber;
+      };
+    }
+    m["gear"] = field(&cli::FrfArgs::gear);
+    m["input"] = field(&cli::FrfArgs::input);
+    m["output"] = field(&cli::FrfArgs::output_coordinate);
+    m["quantity"] = field(&cli::FrfArgs::quantity);
+    m["fmin"] = field(&cli::FrfArgs::fmin);
+    m["fmax"] = field(&cli::FrfArgs::fmax);
+    m["points"] = field(&cli::FrfArgs::points);
+    m["log"] = field(&cli::FrfArgs::log);
+    m["rpm"] = field(&cli::FrfArgs::rpm);
+    return m;
+  }();
+  return s;
+}
+
+py::dict frf(const py::dict& kwargs) {
+  cli::FrfArgs a;
+  apply(a, kwargs, frf_setters(), "sift.sim.frf");
+  cli::FrfTable t;
+  {
+    py::gil_scoped_release release;
+    t = cli::frf_table(a);
+  }
+  py::dict columns;
+  for (std::size_t c = 0; c < t.table.names.size(); ++c) {
+    columns[py::str(t.table.names[c])] = vector_array(std::move(t.table.columns[c]));
+  }
+  return columns;
+}
+
 }  // namespace
 
 void bind_sim(py::module_& m) {
   m.def("simulate", &simulate, py::arg("scenario"), py::arg("options"));
+  m.def("frf", &frf, py::arg("options"));
   m.def("modes", &modes, py::arg("gear"), py::arg("rpm"), py::arg("options"));
 }
 

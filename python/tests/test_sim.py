@@ -53,3 +53,23 @@ def test_bad_options_are_value_errors():
         sim.shift(2, 4)
     with pytest.raises(ValueError, match="--rpm"):
         sim.sweep(rpm="3000")
+    with pytest.raises(ValueError, match="--fmin 10 must be below --fmax 5"):
+        sim.frf(fmin=10, fmax=5)
+    with pytest.raises(ValueError, match="--quantity 'jerk'"):
+        sim.frf(quantity="jerk")
+
+
+def test_frf_equals_the_cli(cli, tmp_path):
+    h = sim.frf(gear=3, fmin=5, fmax=500, points=300, log=True)
+    out = tmp_path / "frf.npy"
+    subprocess.run([cli, "--quiet", "frf", "--gear", "3", "--fmin", "5", "--fmax", "500",
+                    "--points", "300", "--log", "-o", str(out)], check=True)
+    table = np.load(out)
+    assert list(h) == ["freq_hz", "magnitude", "phase_deg", "real", "imag"]
+    for k, name in enumerate(h):
+        assert np.array_equal(h[name], table[:, k]), name
+    np.testing.assert_allclose(h["magnitude"], np.hypot(h["real"], h["imag"]), rtol=1e-14)
+    # A resonance of gear 3 (sift modes) shows as the response's peak near it.
+    modes = sim.modes(gear=3)["gears"][0]
+    f_peak = h["freq_hz"][np.argmax(h["magnitude"])]
+    assert np.min(np.abs(modes["frequency_hz"] - f_peak)) / f_peak < 0.05
