@@ -17,6 +17,15 @@ namespace {
 
 using cli::SimulationArgs;
 
+// A table's columns as arrays by name, in the table's order, each taking over its column.
+py::dict columns_of(io::Table&& t) {
+  py::dict columns;
+  for (std::size_t c = 0; c < t.names.size(); ++c) {
+    columns[py::str(t.names[c])] = vector_array(std::move(t.columns[c]));
+  }
+  return columns;
+}
+
 void set_powertrain(SimulationArgs& a, const std::string& key, const py::handle& v) {
   if (key == "config") a.powertrain.config = py::cast<std::string>(v);
   if (key == "variant") a.powertrain.variant = py::cast<std::string>(v);
@@ -78,11 +87,7 @@ py::tuple simulate(const std::string& scenario, const py::dict& kwargs) {
     py::gil_scoped_release release;
     s = cli::simulate_trace(a, "", ".npy", prov, quiet);
   }
-  py::dict columns;
-  for (std::size_t c = 0; c < s.table.names.size(); ++c) {
-    columns[py::str(s.table.names[c])] = vector_array(std::move(s.table.columns[c]));
-  }
-  return py::make_tuple(columns, s.manifest.dump());
+  return py::make_tuple(columns_of(std::move(s.table)), s.manifest.dump());
 }
 
 std::string modes(const std::string& gear, double rpm, const py::dict& kwargs) {
@@ -132,11 +137,7 @@ py::dict frf(const py::dict& kwargs) {
     py::gil_scoped_release release;
     t = cli::frf_table(a);
   }
-  py::dict columns;
-  for (std::size_t c = 0; c < t.table.names.size(); ++c) {
-    columns[py::str(t.table.names[c])] = vector_array(std::move(t.table.columns[c]));
-  }
-  return columns;
+  return columns_of(std::move(t.table));
 }
 
 }  // namespace
