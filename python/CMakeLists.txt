@@ -31,10 +31,15 @@ message(STATUS "Python package: on, for ${Python3_EXECUTABLE} (${Python3_VERSION
 
 set(SIFT_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 file(GLOB SIFT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-pybind11_add_module(sift_python MODULE ${SIFT_PYTHON_SOURCES})
+# NO_EXTRAS: no link-time optimisation (the libraries it links are not LTO objects, and GCC's
+# lto-wrapper warns "using serial compilation", which -Werror builds would turn into an error).
+pybind11_add_module(sift_python MODULE NO_EXTRAS ${SIFT_PYTHON_SOURCES})
 target_link_libraries(sift_python PRIVATE sift_pipeline)
 target_include_directories(sift_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 sift_target_warnings(sift_python)
+# pybind11's numpy.h (dtype::kind() on a descriptor it has just checked) trips GCC 12's
+# -Wnull-dereference once inlined into our code; the warning is about the header, not Sift.
+target_compile_options(sift_python PRIVATE -Wno-null-dereference)
 set_target_properties(sift_python PROPERTIES OUTPUT_NAME _sift
                                              LIBRARY_OUTPUT_DIRECTORY ${SIFT_PYTHON_DIR}/sift)
 

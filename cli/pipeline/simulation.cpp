@@ -138,8 +138,8 @@ Simulation simulate_trace(const SimulationArgs& a, const std::string& path, cons
     try {
       p.engine.phase = sim::parse_excitation_phase(a.excitation);
     } catch (const std::invalid_argument&) {
-      throw InputError(fmt::format("--excitation {}: use physical or paper-literal",
-                                   io::quoted(a.excitation)));
+      throw InputError(
+          fmt::format("--excitation {}: use physical or paper-literal", io::quoted(a.excitation)));
     }
   }
 
@@ -341,8 +341,8 @@ FrfTable frf_table(const FrfArgs& a) {
   try {
     q = sim::parse_response(a.quantity);
   } catch (const std::invalid_argument&) {
-    throw InputError(fmt::format("--quantity {}: use angle, velocity or acceleration",
-                                 io::quoted(a.quantity)));
+    throw InputError(
+        fmt::format("--quantity {}: use angle, velocity or acceleration", io::quoted(a.quantity)));
   }
   const auto h = sim::frf(lin, a.input, out, f, q);
   io::Table t;

@@ -43,14 +43,13 @@ constexpr std::array kTuningSchemeNames{N<TuningScheme>{"fixed", TuningScheme::f
                                         N<TuningScheme>{"modified", TuningScheme::modified},
                                         N<TuningScheme>{"table", TuningScheme::table}};
 
-constexpr std::array kStatusNames{
-    N<Status>{"success", Status::success},
-    N<Status>{"too_much_work", Status::too_much_work},
-    N<Status>{"too_much_accuracy", Status::too_much_accuracy},
-    N<Status>{"error_test_failure", Status::error_test_failure},
-    N<Status>{"convergence_failure", Status::convergence_failure},
-    N<Status>{"rhs_failure", Status::rhs_failure},
-    N<Status>{"other_failure", Status::other_failure}};
+constexpr std::array kStatusNames{N<Status>{"success", Status::success},
+                                  N<Status>{"too_much_work", Status::too_much_work},
+                                  N<Status>{"too_much_accuracy", Status::too_much_accuracy},
+                                  N<Status>{"error_test_failure", Status::error_test_failure},
+                                  N<Status>{"convergence_failure", Status::convergence_failure},
+                                  N<Status>{"rhs_failure", Status::rhs_failure},
+                                  N<Status>{"other_failure", Status::other_failure}};
 
 }  // namespace
 

@@ -39,9 +39,9 @@ TEST(SimEnumNames, EveryEnumParsesItsOwnNames) {
   expect_round_trip({RoadLoadMode::none, RoadLoadMode::eq14, RoadLoadMode::balance},
                     parse_road_load_mode);
   expect_round_trip({InertiaVariant::consistent, InertiaVariant::paper}, parse_inertia_variant);
-  expect_round_trip({TuningScheme::fixed, TuningScheme::follow, TuningScheme::modified,
-                     TuningScheme::table},
-                    parse_tuning_scheme);
+  expect_round_trip(
+      {TuningScheme::fixed, TuningScheme::follow, TuningScheme::modified, TuningScheme::table},
+      parse_tuning_scheme);
   expect_round_trip({Status::success, Status::too_much_work, Status::too_much_accuracy,
                      Status::error_test_failure, Status::convergence_failure, Status::rhs_failure,
                      Status::other_failure},
@@ -54,9 +54,9 @@ TEST(SimEnumNames, NamesAliasesAndTheMessage) {
   EXPECT_EQ(to_string(Status::too_much_work), "too_much_work");
   EXPECT_EQ(to_string(static_cast<TuningScheme>(99)), "unknown");
   EXPECT_THAT([] { (void)parse_tuning_scheme("adaptive"); },
-              Throws<std::invalid_argument>(Property(
-                  &std::invalid_argument::what,
-                  HasSubstr("is not one of fixed, follow, modified, table"))));
+              Throws<std::invalid_argument>(
+                  Property(&std::invalid_argument::what,
+                           HasSubstr("is not one of fixed, follow, modified, table"))));
 }
 
 }  // namespace
