@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -154,6 +155,41 @@ TEST(OrderMasks, TheShiftsMarginalPeaksAreTheOrders) {
   std::sort(f.begin(), f.end());
   EXPECT_NEAR(f[0], 2.0 * rpm / 60.0, 0.01 * 2.0 * rpm / 60.0);
   EXPECT_NEAR(f[1], 4.0 * rpm / 60.0, 0.01 * 4.0 * rpm / 60.0);
+}
+
+TEST(OrderMasks, TheShiftsTwoDominantTracksFollowTheOrders) {
+  // The "K = 2 dominant tracks follow them": on the order-masked Hilbert spectrum of the
+  // 2 -> 3 shift the two strongest ridges sit on orders 2 and 4 (31.83 and 63.66 Hz) at nearly
+  // every step. Measured: medians 31.84 and 63.63 Hz, 98-99 % of the steps with a value.
+  TempDir dir;
+  const double rpm = 954.93;
+  const std::string trace = dir / "shift.csv";
+  const auto s = run_sift({"simulate", "shift", "--from", "2", "--to", "3", "--rpm",
+                           std::to_string(rpm), "--duration", "3", "--fs", "2000", "--channels",
+                           "time_s,accel_J2-accel_J1,rpm", "-o", trace, "--quiet"});
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const auto d = run_sift({"dominant", trace, "--channel", "accel_J2-accel_J1", "--mask",
+                           "orders:4,2", "--rpm-column", "rpm", "--tracks", "2", "--fmax", "150",
+                           "-o", dir / "t.csv", "--quiet"});
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  const auto c = sift::test::read_csv(dir / "t.csv");
+  ASSERT_EQ(c.header,
+            (std::vector<std::string>{"time_s", "freq_hz_1", "energy_1", "freq_hz_2", "energy_2"}));
+  std::vector<double> medians;
+  for (const std::size_t col : {1U, 3U}) {
+    std::vector<double> f;
+    for (const auto& row : c.rows) {
+      if (std::isfinite(row[col])) f.push_back(row[col]);
+    }
+    // Steps without a ridge are the first and last few of the decomposition's ends.
+    EXPECT_GE(static_cast<double>(f.size()), 0.9 * static_cast<double>(c.rows.size())) << col;
+    ASSERT_FALSE(f.empty());
+    std::nth_element(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(f.size() / 2), f.end());
+    medians.push_back(f[f.size() / 2]);
+  }
+  std::sort(medians.begin(), medians.end());
+  EXPECT_NEAR(medians[0], 2.0 * rpm / 60.0, 0.01 * 2.0 * rpm / 60.0);
+  EXPECT_NEAR(medians[1], 4.0 * rpm / 60.0, 0.01 * 4.0 * rpm / 60.0);
 }
 
 TEST(OrderMasks, ClearErrors) {
