@@ -147,18 +147,25 @@ std::string dominant_inertias(const GearModes& g, const Eigen::MatrixXcd& d,
   return out;
 }
 
-}  // namespace
+/// What the stage computes: Table 2 for both variants and every gear, and the 3rd-gear
+/// sensitivities of both variants.
+struct ModesResult {
+  io::Table table2;                 ///< table2_modes.csv
+  nlohmann::json table2_json;       ///< results()["table2"]: per variant, per gear
+  std::vector<GearModes> third;     ///< 3rd gear: paper variant, then consistent
+  std::vector<std::size_t> cols;    ///< the six DOFs' master nodes
+  std::vector<Eigen::MatrixXcd> d;  ///< dλ/dJ for third[0] and third[1]
+  io::Table sensitivities;          ///< sensitivities.csv
+};
 
-void modes_stage(Context& c) {
-  const dual_clutch::Parameters& p = c.params();
+ModesResult compute_modes(const dual_clutch::Parameters& p) {
   const int gears = static_cast<int>(p.gears.size());
-
-  // Table 2 for both variants and all gears.
-  io::Table t{.names = {"variant", "gear", "mode", "frequency_hz", "damping_paper_pct",
-                        "damping_pct", "re_lambda", "im_lambda"},
-              .columns = std::vector<std::vector<double>>(8)};
-  nlohmann::json jt = nlohmann::json::object();
-  std::vector<GearModes> third;  // 3rd gear, paper then consistent
+  ModesResult out;
+  io::Table& t = out.table2;
+  t = {.names = {"variant", "gear", "mode", "frequency_hz", "damping_paper_pct", "damping_pct",
+                 "re_lambda", "im_lambda"},
+       .columns = std::vector<std::vector<double>>(8)};
+  out.table2_json = nlohmann::json::object();
   for (const auto v : {sim::InertiaVariant::paper, sim::InertiaVariant::consistent}) {
     nlohmann::json jv = nlohmann::json::array();
     for (int gear = 1; gear <= gears; ++gear) {
@@ -183,14 +190,47 @@ void modes_stage(Context& c) {
                                                             : nlohmann::json());
       }
       jv.push_back(std::move(jg));
-      if (gear == 3) third.push_back(std::move(g));
+      if (gear == 3) out.third.push_back(std::move(g));
     }
-    jt[sim::to_string(v)] = std::move(jv);
+    out.table2_json[sim::to_string(v)] = std::move(jv);
   }
-  c.csv("table2_modes.csv", t, {{"variant", "1 = paper, 0 = consistent"}});
-  c.results()["table2"] = jt;
-  c.progress(0.3);
 
+  out.cols = master_nodes(out.third[0]);
+  if (out.cols.size() != 6)
+    throw std::logic_error("modes stage: expected six master nodes (J1 J2 J3B J4 J5B J6)");
+  io::Table& s = out.sensitivities;
+  s = {.names = {"variant", "mode", "frequency_hz"}, .columns = {}};
+  for (const char* n : kPaperDof) {
+    s.names.push_back(fmt::format("df_dJ_{}_hz_per_kgm2", n));
+    s.names.push_back(fmt::format("dzeta_paper_dJ_{}", n));
+  }
+  s.columns.resize(s.names.size());
+  for (const GearModes& gm : out.third) {
+    out.d.push_back(sim::inertia_sensitivities(gm.net, gm.lin, gm.modes, gm.variant));
+    const Eigen::MatrixXcd& d = out.d.back();
+    for (std::size_t k = 0; k < gm.modes.size(); ++k) {
+      std::size_t i = 0;
+      s.columns[i++].push_back(gm.variant == sim::InertiaVariant::paper ? 1.0 : 0.0);
+      s.columns[i++].push_back(static_cast<double>(k + 1));
+      s.columns[i++].push_back(gm.modes[k].frequency);
+      const std::complex<double> lam = gm.modes[k].eigenvalue;
+      for (const std::size_t col : out.cols) {
+        const std::complex<double> dl =
+            d(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(col));
+        s.columns[i++].push_back(dl.imag() / (2.0 * std::numbers::pi));
+        // ζ = −Re λ / Im λ  ⇒  dζ = (−Re dλ · Im λ + Re λ · Im dλ) / (Im λ)²
+        s.columns[i++].push_back(lam.imag() > 0.0
+                                     ? (-dl.real() * lam.imag() + lam.real() * dl.imag()) /
+                                           (lam.imag() * lam.imag())
+                                     : 0.0);
+      }
+    }
+  }
+  return out;
+}
+
+/// Table 2 beside the print, and the per-gear frequencies.
+void report_table2(Context& c, const ModesResult& m, int gears) {
   auto& r = c.report();
   r.paragraph(
       "Table 2 of the paper is the 3rd gear. Sift's `paper` variant uses the printed "
@@ -199,6 +239,7 @@ void modes_stage(Context& c) {
       "−Re(λ)/|λ| is in table2_modes.csv.");
   std::vector<std::vector<std::string>> rows;
   double worst_f = 0.0, worst_z = 0.0;
+  const auto& third = m.third;
   for (std::size_t k = 0; k < 6 && k < third[0].modes.size(); ++k) {
     const auto& mp = third[0].modes[k];
     const auto& mc = third[1].modes[k];
@@ -222,63 +263,30 @@ void modes_stage(Context& c) {
   c.results()["table2_paper_variant_worst_frequency_error_pct"] = 100.0 * worst_f;
   c.results()["table2_paper_variant_worst_damping_error_points"] = worst_z;
 
-  // Per gear, both variants, frequencies only.
   std::vector<std::vector<std::string>> pg;
   for (int gear = 1; gear <= gears; ++gear) {
     for (const auto v : {sim::InertiaVariant::paper, sim::InertiaVariant::consistent}) {
       std::vector<std::string> row{fmt::format("{}", gear), sim::to_string(v)};
-      const auto& f = jt[sim::to_string(v)][static_cast<std::size_t>(gear - 1)]["frequency_hz"];
+      const auto& f =
+          m.table2_json[sim::to_string(v)][static_cast<std::size_t>(gear - 1)]["frequency_hz"];
       for (std::size_t k = 1; k < f.size(); ++k) row.push_back(num(f[k].get<double>(), 2));
       pg.push_back(std::move(row));
     }
   }
   r.paragraph("Natural frequencies (Hz) of modes 2-6 in every gear, both variants:");
   r.table({"gear", "variant", "f2", "f3", "f4", "f5", "f6"}, pg);
+}
 
-  // Fig. 2 and Fig. 3-8, paper variant in 3rd gear (the gear of Table 2).
-  const GearModes& g = third[0];
-  c.png("fig02_mode_shapes.png", mode_shape_figure(g), 1400, 800);
-  r.figure("fig02_mode_shapes.png", "Fig. 2: mode shapes, 3rd gear, paper variant");
-  c.progress(0.6);
-
-  const std::vector<std::size_t> cols = master_nodes(g);
-  if (cols.size() != 6)
-    throw std::logic_error("modes stage: expected six master nodes (J1 J2 J3B J4 J5B J6)");
-  io::Table s{.names = {"variant", "mode", "frequency_hz"}, .columns = {}};
-  for (const char* n : kPaperDof) {
-    s.names.push_back(fmt::format("df_dJ_{}_hz_per_kgm2", n));
-    s.names.push_back(fmt::format("dzeta_paper_dJ_{}", n));
-  }
-  s.columns.resize(s.names.size());
+/// The sensitivity ranking beside the paper's "mainly affected by".
+void report_sensitivities(Context& c, const ModesResult& m) {
+  const GearModes& g = m.third[0];
   std::vector<std::vector<std::string>> srows;
-  for (const GearModes* gm : {&third[0], &third[1]}) {
-    const Eigen::MatrixXcd d = sim::inertia_sensitivities(gm->net, gm->lin, gm->modes, gm->variant);
-    for (std::size_t k = 0; k < gm->modes.size(); ++k) {
-      std::size_t i = 0;
-      s.columns[i++].push_back(gm->variant == sim::InertiaVariant::paper ? 1.0 : 0.0);
-      s.columns[i++].push_back(static_cast<double>(k + 1));
-      s.columns[i++].push_back(gm->modes[k].frequency);
-      const std::complex<double> lam = gm->modes[k].eigenvalue;
-      for (const std::size_t col : cols) {
-        const std::complex<double> dl =
-            d(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(col));
-        s.columns[i++].push_back(dl.imag() / (2.0 * std::numbers::pi));
-        // ζ = −Re λ / Im λ  ⇒  dζ = (−Re dλ · Im λ + Re λ · Im dλ) / (Im λ)²
-        s.columns[i++].push_back(lam.imag() > 0.0
-                                     ? (-dl.real() * lam.imag() + lam.real() * dl.imag()) /
-                                           (lam.imag() * lam.imag())
-                                     : 0.0);
-      }
-      if (gm == &third[0]) {
-        srows.push_back({fmt::format("{}", k + 1), num(gm->modes[k].frequency, 2),
-                         kPaperSensitive[k], dominant_inertias(*gm, d, cols, k, false),
-                         dominant_inertias(*gm, d, cols, k, true)});
-      }
-    }
-    if (gm == &third[0])
-      c.png("fig03-08_sensitivities.png", sensitivity_figure(*gm, d, cols), 1400, 800);
+  for (std::size_t k = 0; k < g.modes.size(); ++k) {
+    srows.push_back({fmt::format("{}", k + 1), num(g.modes[k].frequency, 2), kPaperSensitive[k],
+                     dominant_inertias(g, m.d[0], m.cols, k, false),
+                     dominant_inertias(g, m.d[0], m.cols, k, true)});
   }
-  c.csv("sensitivities.csv", s, {{"gear", "3"}, {"variant", "1 = paper, 0 = consistent"}});
+  auto& r = c.report();
   r.paragraph(
       "Eigenvalue sensitivities dλ_r/dJ_n (3rd gear, paper variant) from the eigenvectors, "
       "checked against finite differences in the tests. J_n are the six DOF inertias of Eq. 1 "
@@ -298,6 +306,26 @@ void modes_stage(Context& c) {
   for (const auto& row : srows)
     js.push_back({{"mode", row[0]}, {"paper", row[2]}, {"sift", row[3]}});
   c.results()["sensitivity_dominant_inertias"] = js;
+}
+
+}  // namespace
+
+void modes_stage(Context& c) {
+  const int gears = static_cast<int>(c.params().gears.size());
+  const ModesResult m = compute_modes(c.params());
+  c.csv("table2_modes.csv", m.table2, {{"variant", "1 = paper, 0 = consistent"}});
+  c.results()["table2"] = m.table2_json;
+  c.progress(0.3);
+  report_table2(c, m, gears);
+
+  // Fig. 2 and Fig. 3-8, paper variant in 3rd gear (the gear of Table 2).
+  c.png("fig02_mode_shapes.png", mode_shape_figure(m.third[0]), 1400, 800);
+  c.report().figure("fig02_mode_shapes.png", "Fig. 2: mode shapes, 3rd gear, paper variant");
+  c.progress(0.6);
+  c.png("fig03-08_sensitivities.png", sensitivity_figure(m.third[0], m.d[0], m.cols), 1400, 800);
+  c.csv("sensitivities.csv", m.sensitivities,
+        {{"gear", "3"}, {"variant", "1 = paper, 0 = consistent"}});
+  report_sensitivities(c, m);
   c.progress(1.0);
 }
 
