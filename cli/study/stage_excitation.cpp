@@ -14,37 +14,44 @@
 
 namespace sift::cli::study {
 
-void excitation_stage(Context& c) {
-  const sim::dual_clutch::Parameters& p = c.params();
-  const ShiftPlan plan = paper_sequence(c);
-  const double omega = plan.rpm * std::numbers::pi / 30.0;
+namespace {
 
-  // Fig. 9: two engine revolutions (four firing periods of the inline four).
-  io::Table t{.names = {"time_s", "torque_pct_of_mean"}, .columns = {{}, {}}};
+/// Fig. 9's curve: Eq. 13 over two engine revolutions (four firing periods of the inline four).
+struct TorqueCurve {
+  io::Table table;
+  double min_pct = 1e300, max_pct = -1e300;
+};
+
+TorqueCurve engine_torque_curve(const sim::EngineTorque& e, double omega) {
+  TorqueCurve out;
+  io::Table& t = out.table;
+  t = {.names = {"time_s", "torque_pct_of_mean"}, .columns = {{}, {}}};
   const double t_end = 4.0 * std::numbers::pi / omega;
-  double tmin = 1e300, tmax = -1e300;
   for (int i = 0; i <= 2000; ++i) {
     const double ti = t_end * i / 2000.0;
     // Eq. 13 with the physical phase (the engine angle ω t at constant speed).
-    double te = p.engine.mean;
-    for (const auto& h : p.engine.harmonics)
-      te += h.amplitude * p.engine.mean * std::sin(h.order * omega * ti);
-    const double pct = 100.0 * te / p.engine.mean;
+    double te = e.mean;
+    for (const auto& h : e.harmonics) te += h.amplitude * e.mean * std::sin(h.order * omega * ti);
+    const double pct = 100.0 * te / e.mean;
     t.columns[0].push_back(ti);
     t.columns[1].push_back(pct);
-    tmin = std::min(tmin, pct);
-    tmax = std::max(tmax, pct);
+    out.min_pct = std::min(out.min_pct, pct);
+    out.max_pct = std::max(out.max_pct, pct);
   }
-  c.csv("fig09_engine_torque.csv", t, {{"rpm", fmt::format("{:.2f}", plan.rpm)}});
+  return out;
+}
+
+plot::Figure torque_figure(const io::Table& t, double mean) {
   plot::Panel p9{.x = {.label = "time (s)"}, .y = {.label = "engine torque (% of mean)"}};
   p9.lines.push_back({.x = t.columns[0], .y = t.columns[1], .width = 2.0});
   p9.legend = false;
-  c.png("fig09_engine_torque.png",
-        {.title = fmt::format("Fig. 9: engine torque, T_E0 = {:g} N m, 100 rad/s", p.engine.mean),
-         .panels = {std::move(p9)}},
-        1000, 450);
+  return {.title = fmt::format("Fig. 9: engine torque, T_E0 = {:g} N m, 100 rad/s", mean),
+          .panels = {std::move(p9)}};
+}
+
+void report_torque(Context& c, const sim::EngineTorque& e, const TorqueCurve& curve) {
   std::string harmonics;
-  for (const auto& h : p.engine.harmonics)
+  for (const auto& h : e.harmonics)
     harmonics += fmt::format("{}order {:g} at {:g}·T_E0", harmonics.empty() ? "" : ", ", h.order,
                              h.amplitude);
   c.report().paragraph(fmt::format(
@@ -52,13 +59,15 @@ void excitation_stage(Context& c) {
       "{:.0f} % of its mean, once per firing (two firings per revolution of an inline four). "
       "Sift's phase is the order times the integrated engine angle; at constant speed that is "
       "the printed sin(n·θ̇·t).",
-      p.engine.mean, harmonics, tmin, tmax));
+      e.mean, harmonics, curve.min_pct, curve.max_pct));
   c.report().figure("fig09_engine_torque.png", "Fig. 9: engine torque in % of the mean");
-  c.results()["torque_min_pct"] = tmin;
-  c.results()["torque_max_pct"] = tmax;
-  c.progress(0.5);
+  c.results()["torque_min_pct"] = curve.min_pct;
+  c.results()["torque_max_pct"] = curve.max_pct;
+}
 
-  // Fig. 10: the pressures of the shift networks, each over its own part of the sequence.
+/// Fig. 10's curves: the pressures of the shift networks, each over its own part of the
+/// sequence.
+io::Table clutch_pressures(const sim::dual_clutch::Parameters& p, const ShiftPlan& plan) {
   std::vector<sim::Network> nets;
   for (std::size_t k = 0; k + 1 < plan.gears.size(); ++k)
     nets.push_back(
@@ -79,7 +88,10 @@ void excitation_stage(Context& c) {
     pr.columns[2].push_back(even);
     pr.columns[3].push_back(ti < plan.times[k] ? plan.gears[k] : plan.gears[k + 1]);
   }
-  c.csv("fig10_clutch_pressures.csv", pr);
+  return pr;
+}
+
+plot::Figure pressure_figure(const io::Table& pr) {
   plot::Panel p10{.x = {.label = "time (s)"}, .y = {.label = "clutch pressure (bar)"}};
   p10.lines.push_back(
       {.x = pr.columns[0], .y = pr.columns[1], .width = 2.0, .label = "clutch 1 (gears 1, 3, 5)"});
@@ -88,11 +100,11 @@ void excitation_stage(Context& c) {
                        .width = 2.0,
                        .dashed = true,
                        .label = "clutch 2 (gears 2, 4, 6)"});
-  c.png("fig10_clutch_pressures.png",
-        {.title = "Fig. 10: clutch pressures through the 1 -> 6 sequence",
-         .panels = {std::move(p10)}},
-        1200, 450);
-  const auto& cd = p.clutch;
+  return {.title = "Fig. 10: clutch pressures through the 1 -> 6 sequence",
+          .panels = {std::move(p10)}};
+}
+
+void report_pressures(Context& c, const sim::dual_clutch::ClutchData& cd, const ShiftPlan& plan) {
   c.report().paragraph(fmt::format(
       "Each shift is a torque phase of {:g} s (the off-going pressure falls from {:g} bar to 0 "
       "while the on-coming one rises to {:g} bar), an inertia phase of {:g} s at that level, and "
@@ -104,6 +116,25 @@ void excitation_stage(Context& c) {
       cd.friction_coefficient * cd.pressure_full * cd.area * cd.mean_radius * cd.surfaces));
   c.report().figure("fig10_clutch_pressures.png", "Fig. 10: clutch pressures");
   c.results()["shift_times_s"] = plan.times;
+}
+
+}  // namespace
+
+void excitation_stage(Context& c) {
+  const sim::dual_clutch::Parameters& p = c.params();
+  const ShiftPlan plan = paper_sequence(c);
+  const double omega = plan.rpm * std::numbers::pi / 30.0;
+
+  const TorqueCurve torque = engine_torque_curve(p.engine, omega);
+  c.csv("fig09_engine_torque.csv", torque.table, {{"rpm", fmt::format("{:.2f}", plan.rpm)}});
+  c.png("fig09_engine_torque.png", torque_figure(torque.table, p.engine.mean), 1000, 450);
+  report_torque(c, p.engine, torque);
+  c.progress(0.5);
+
+  const io::Table pressures = clutch_pressures(p, plan);
+  c.csv("fig10_clutch_pressures.csv", pressures);
+  c.png("fig10_clutch_pressures.png", pressure_figure(pressures), 1200, 450);
+  report_pressures(c, p.clutch, plan);
   c.progress(1.0);
 }
 
