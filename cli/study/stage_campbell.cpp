@@ -23,25 +23,8 @@ struct PaperPoint {
 constexpr PaperPoint kPaperPoints[] = {
     {1, 1, 4, 84.2}, {2, 2, 5, 356.8}, {3, 3, 5, 356.8}, {4, 3, 6, 522.6}, {5, 4, 6, 522.6}};
 
-}  // namespace
-
-void campbell_stage(Context& c) {
-  const sim::dual_clutch::Parameters& p = c.params();
-  std::vector<int> gears;
-  for (int g = 1; g <= static_cast<int>(p.gears.size()); ++g) gears.push_back(g);
-  std::vector<double> orders;
-  for (const auto& h : p.engine.harmonics) orders.push_back(h.order);
-  sim::dual_clutch::Parameters bare = p;
-  bare.absorber.node.clear();
-  const Campbell cb =
-      campbell(bare, gears, orders, 1500.0, 4500.0, 301, sim::InertiaVariant::paper);
-  c.csv("fig15_campbell.csv", campbell_table(cb), {{"variant", "paper"}});
-  c.png("fig15_campbell.png",
-        campbell_figure(cb, "Fig. 15: engine orders against natural frequencies (paper variant)"),
-        1200, 800);
-  c.progress(0.7);
-
-  auto& rep = c.report();
+/// The crossings of the physical orders with the modes, as a table and in summary.json.
+void report_crossings(Context& c, const Campbell& cb, const std::vector<double>& orders) {
   std::vector<std::vector<std::string>> rows;
   nlohmann::json jc = nlohmann::json::array();
   for (const auto& x : cb.crossings) {
@@ -55,13 +38,16 @@ void campbell_stage(Context& c) {
                   {"frequency_hz", x.frequency}});
   }
   c.results()["crossings"] = jc;
-  rep.paragraph(fmt::format(
+  c.report().paragraph(fmt::format(
       "The engine orders {} at n × rpm/60 against every gear's natural frequencies (paper "
       "variant, no absorber) over 1500-4500 rpm. Where a physical order crosses a mode:",
       fmt::join(orders, " and ")));
-  rep.table({"crossing", "gear", "order", "mode", "rpm", "f (Hz)"}, rows);
+  c.report().table({"crossing", "gear", "order", "mode", "rpm", "f (Hz)"}, rows);
+}
 
-  // The paper's reading: a mode inside the gear's Table 4 band.
+/// The paper's reading of its five resonance points (a mode inside the gear's Table 4 band)
+/// beside Sift's frequencies and crossings.
+void report_paper_points(Context& c, const Campbell& cb) {
   std::vector<std::vector<std::string>> prow;
   nlohmann::json jp = nlohmann::json::array();
   for (const auto& pp : kPaperPoints) {
@@ -84,6 +70,7 @@ void campbell_stage(Context& c) {
                   {"crossed_by_physical_order", physical}});
   }
   c.results()["paper_points"] = jp;
+  auto& rep = c.report();
   rep.paragraph(
       "The paper's five resonance points are natural frequencies inside a gear's Table 4 band "
       "(it quotes the 3rd-gear values for every gear). Sift's frequency of that mode in that "
@@ -97,6 +84,27 @@ void campbell_stage(Context& c) {
       "first table excite resonances; points built on Table 4's bands inherit that table's "
       "paper-literal excitation (see the sweep stage).");
   rep.figure("fig15_campbell.png", "Fig. 15: Campbell diagram, crossings numbered");
+}
+
+}  // namespace
+
+void campbell_stage(Context& c) {
+  const sim::dual_clutch::Parameters& p = c.params();
+  std::vector<int> gears;
+  for (int g = 1; g <= static_cast<int>(p.gears.size()); ++g) gears.push_back(g);
+  std::vector<double> orders;
+  for (const auto& h : p.engine.harmonics) orders.push_back(h.order);
+  sim::dual_clutch::Parameters bare = p;
+  bare.absorber.node.clear();
+  const Campbell cb =
+      campbell(bare, gears, orders, 1500.0, 4500.0, 301, sim::InertiaVariant::paper);
+  c.csv("fig15_campbell.csv", campbell_table(cb), {{"variant", "paper"}});
+  c.png("fig15_campbell.png",
+        campbell_figure(cb, "Fig. 15: engine orders against natural frequencies (paper variant)"),
+        1200, 800);
+  c.progress(0.7);
+  report_crossings(c, cb, orders);
+  report_paper_points(c, cb);
   c.progress(1.0);
 }
 
