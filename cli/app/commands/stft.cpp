@@ -130,6 +130,122 @@ void export_wisdom_file(const std::string& path) {
   f.commit();
 }
 
+/// The band's cells, frames x (bins * per_bin) row-major (the CSV rows): |Z| in the scaling
+/// (dB with --db), or re, im of each bin with --complex; and the band's magnitudes before dB
+/// for the picture.
+struct BandCells {
+  std::size_t first = 0, frames = 0, bins = 0, per_bin = 1;
+  std::vector<double> cells;
+  fft::RowMatrix<double> linear;
+};
+
+BandCells band_cells(const fft::Spectrogram& z, const fft::StftOptions& opts,
+                     fft::SpectrumScaling scaling, const Args& a) {
+  const auto [first, last] = band_bins(z.freqs, a.fmin, a.fmax.value_or(z.freqs.back()));
+  BandCells out{.first = first,
+                .frames = z.frames(),
+                .bins = last - first,
+                .per_bin = a.complex ? std::size_t{2} : std::size_t{1},
+                .cells = {},
+                .linear = {}};
+  const std::size_t frames = out.frames, bins = out.bins;
+  out.cells.resize(frames * bins * out.per_bin);
+  if (a.complex) {
+    for (std::size_t k = 0; k < frames; ++k)
+      for (std::size_t b = 0; b < bins; ++b) {
+        const auto v = z.values(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(first + b));
+        out.cells[(k * bins + b) * 2] = v.real();
+        out.cells[(k * bins + b) * 2 + 1] = v.imag();
+      }
+    return out;
+  }
+  const fft::MagnitudeSpectrogram m = fft::magnitude(z, opts, scaling);
+  const bool amplitude = fft::is_amplitude(scaling);
+  out.linear =
+      m.values.middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(bins));
+  for (std::size_t k = 0; k < frames; ++k)
+    for (std::size_t b = 0; b < bins; ++b) {
+      const double v = m.values(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(first + b));
+      out.cells[k * bins + b] = a.db ? to_db(v, amplitude) : v;
+    }
+  return out;
+}
+
+/// The picture: a time-frequency map, or with --rpm-column a Campbell map (frames placed at the
+/// engine speed of their centre, the orders drawn over).
+void draw(const Args& a, const sift::io::Signal& sig, const sift::io::Channel& ch,
+          const fft::StftOptions& opts, fft::SpectrumScaling scaling, const BandCells& c,
+          const std::vector<double>& times, const std::vector<double>& freqs) {
+  if (a.complex) throw InputError("--complex has no picture: drop --png/--svg or --complex");
+  namespace plot = sift::plot;
+  const bool amplitude = fft::is_amplitude(scaling);
+  plot::Panel p = sift::cli::time_frequency_panel(
+      sift::cli::time_frequency_map(c.linear, times, freqs,
+                                    amplitude ? plot::ZScale::amplitude_db : plot::ZScale::power_db,
+                                    a.plot, fft::to_string(scaling) + " (dB)"),
+      fmt::format("{} {} / hop {}", fft::to_string(opts.window.kind), opts.frame_size, opts.hop()));
+  if (!a.rpm_column.empty()) {
+    const auto rpm = sift::io::select_channel(sig, a.rpm_column).samples;
+    std::vector<double> x = rpm_at(rpm, ch.sample_rate, ch.start_time.value_or(0.0), times);
+    for (std::size_t k = 1; k < x.size(); ++k) {
+      if (!(x[k] > x[k - 1])) {
+        throw InputError(fmt::format(
+            "--rpm-column {}: the speed must rise from frame to frame for an rpm map (it "
+            "does not near t = {:.3f} s); use a run-up, or drop --rpm-column",
+            a.rpm_column, times[k]));
+      }
+    }
+    p.heatmap->x = x;
+    p.x.label = "engine speed (rpm)";
+    p.lines = plot::engine_order_lines(a.orders, x.front(), x.back());
+  }
+  sift::cli::write_plot({.title = a.plot.title.empty() ? "STFT of " + ch.name : a.plot.title,
+                         .panels = {std::move(p)}},
+                        a.plot);
+}
+
+/// OUT.npy: the cells as a matrix, and OUT.npy.json with the axes and provenance.
+void write_npy_result(const Args& a, const sift::io::Channel& ch, const fft::StftOptions& opts,
+                      const BandCells& c, const std::vector<double>& times,
+                      const std::vector<double>& freqs, const std::string& unit,
+                      const sift::io::Provenance& prov) {
+  const std::size_t width = c.bins * c.per_bin;
+  Eigen::MatrixXd mat(static_cast<Eigen::Index>(c.frames), static_cast<Eigen::Index>(width));
+  for (std::size_t k = 0; k < c.frames; ++k)
+    for (std::size_t j = 0; j < width; ++j)
+      mat(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = c.cells[k * width + j];
+  sift::io::write_npy(a.output, mat, /*nan_is_missing=*/a.in.allow_nonfinite);
+  sift::io::write_json(
+      a.output + ".json",
+      {{"layout", a.complex ? "frames x (2 bins): re, im of each bin in turn" : "frames x bins"},
+       {"values", unit},
+       {"times_s", times},
+       {"freqs_hz", freqs},
+       {"sample_rate", ch.sample_rate},
+       {"frame_size", opts.frame_size},
+       {"hop", opts.hop()},
+       {"nfft", opts.fft_size()},
+       {"provenance", sift::io::to_json(prov)}});
+}
+
+/// OUT.csv: time_s, then one column per bin (re_/im_ pairs with --complex).
+void write_csv_result(const Args& a, const BandCells& c, const std::vector<double>& times,
+                      const std::vector<double>& freqs, const sift::io::Provenance& prov) {
+  sift::io::Table t;
+  t.names.push_back("time_s");
+  t.columns.push_back(times);
+  for (std::size_t b = 0; b < c.bins; ++b)
+    for (std::size_t j = 0; j < c.per_bin; ++j) {
+      const std::string f = fmt::format("{}", freqs[b]);
+      t.names.push_back(a.complex ? (j == 0 ? "re_" : "im_") + f : f);
+      std::vector<double> col(c.frames);
+      for (std::size_t k = 0; k < c.frames; ++k) col[k] = c.cells[(k * c.bins + b) * c.per_bin + j];
+      t.columns.push_back(std::move(col));
+    }
+  t.nan_is_missing = a.in.allow_nonfinite;  // NaN samples, let through, give NaN cells
+  sift::io::write_csv(a.output, t, prov);
+}
+
 void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals& g) {
   if (a.output.empty() && !a.plot.wanted()) {
     throw InputError("nothing to write: give -o OUT.csv|OUT.npy and/or --png/--svg");
@@ -171,106 +287,24 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   if (z.frames() == 0)
     throw InputError(fmt::format("{}: {} samples give no frame of {} (use --pad-end)", ch.path,
                                  ch.samples.size(), opts.frame_size));
-  const auto [first, last] = band_bins(z.freqs, a.fmin, a.fmax.value_or(z.freqs.back()));
-  const std::size_t frames = z.frames(), bins = last - first;
-  const std::size_t per_bin = a.complex ? 2 : 1;
+  const BandCells c = band_cells(z, opts, scaling, a);
 
-  // frames x (bins * per_bin), row-major: the rows are the CSV rows.
-  std::vector<double> cells(frames * bins * per_bin);
-  fft::RowMatrix<double> linear;  // the band's magnitudes before dB, for the picture
-  if (a.complex) {
-    for (std::size_t k = 0; k < frames; ++k)
-      for (std::size_t b = 0; b < bins; ++b) {
-        const auto v = z.values(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(first + b));
-        cells[(k * bins + b) * 2] = v.real();
-        cells[(k * bins + b) * 2 + 1] = v.imag();
-      }
-  } else {
-    const fft::MagnitudeSpectrogram m = fft::magnitude(z, opts, scaling);
-    const bool amplitude = fft::is_amplitude(scaling);
-    linear = m.values.middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(bins));
-    for (std::size_t k = 0; k < frames; ++k)
-      for (std::size_t b = 0; b < bins; ++b) {
-        const double v =
-            m.values(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(first + b));
-        cells[k * bins + b] = a.db ? to_db(v, amplitude) : v;
-      }
-  }
-
-  const sift::io::Provenance prov = sift::cli::provenance(cmd, g);
-  const std::vector<double> freqs(z.freqs.begin() + static_cast<std::ptrdiff_t>(first),
-                                  z.freqs.begin() + static_cast<std::ptrdiff_t>(last));
+  const auto band_begin = z.freqs.begin() + static_cast<std::ptrdiff_t>(c.first);
+  const std::vector<double> freqs(band_begin, band_begin + static_cast<std::ptrdiff_t>(c.bins));
   std::vector<double> times = z.times;
   if (ch.start_time) {
     for (double& t : times) t += *ch.start_time;
   }
-  const std::string unit =
-      a.complex ? "complex (Z = DFT(w x) / sum(w))" : fft::to_string(scaling) + (a.db ? " dB" : "");
-  if (a.plot.wanted()) {
-    if (a.complex) throw InputError("--complex has no picture: drop --png/--svg or --complex");
-    namespace plot = sift::plot;
-    const bool amplitude = fft::is_amplitude(scaling);
-    plot::Panel p = sift::cli::time_frequency_panel(
-        sift::cli::time_frequency_map(
-            linear, times, freqs, amplitude ? plot::ZScale::amplitude_db : plot::ZScale::power_db,
-            a.plot, fft::to_string(scaling) + " (dB)"),
-        fmt::format("{} {} / hop {}", fft::to_string(opts.window.kind), opts.frame_size,
-                    opts.hop()));
-    if (!a.rpm_column.empty()) {
-      // Campbell map: frames placed at the engine speed of their centre, orders drawn over.
-      const auto rpm = sift::io::select_channel(sig, a.rpm_column).samples;
-      std::vector<double> x = rpm_at(rpm, ch.sample_rate, ch.start_time.value_or(0.0), times);
-      for (std::size_t k = 1; k < x.size(); ++k) {
-        if (!(x[k] > x[k - 1])) {
-          throw InputError(fmt::format(
-              "--rpm-column {}: the speed must rise from frame to frame for an rpm map (it "
-              "does not near t = {:.3f} s); use a run-up, or drop --rpm-column",
-              a.rpm_column, times[k]));
-        }
-      }
-      p.heatmap->x = x;
-      p.x.label = "engine speed (rpm)";
-      p.lines = plot::engine_order_lines(a.orders, x.front(), x.back());
-    }
-    sift::cli::write_plot({.title = a.plot.title.empty() ? "STFT of " + ch.name : a.plot.title,
-                           .panels = {std::move(p)}},
-                          a.plot);
-  }
+  if (a.plot.wanted()) draw(a, sig, ch, opts, scaling, c, times, freqs);
   if (a.output.empty()) return;
+  const sift::io::Provenance prov = sift::cli::provenance(cmd, g);
   if (npy) {
-    Eigen::MatrixXd mat(static_cast<Eigen::Index>(frames),
-                        static_cast<Eigen::Index>(bins * per_bin));
-    for (std::size_t k = 0; k < frames; ++k)
-      for (std::size_t c = 0; c < bins * per_bin; ++c)
-        mat(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) =
-            cells[k * bins * per_bin + c];
-    sift::io::write_npy(a.output, mat, /*nan_is_missing=*/a.in.allow_nonfinite);
-    sift::io::write_json(
-        a.output + ".json",
-        {{"layout", a.complex ? "frames x (2 bins): re, im of each bin in turn" : "frames x bins"},
-         {"values", unit},
-         {"times_s", times},
-         {"freqs_hz", freqs},
-         {"sample_rate", ch.sample_rate},
-         {"frame_size", opts.frame_size},
-         {"hop", opts.hop()},
-         {"nfft", opts.fft_size()},
-         {"provenance", sift::io::to_json(prov)}});
-    return;
+    const std::string unit = a.complex ? "complex (Z = DFT(w x) / sum(w))"
+                                       : fft::to_string(scaling) + (a.db ? " dB" : "");
+    write_npy_result(a, ch, opts, c, times, freqs, unit, prov);
+  } else {
+    write_csv_result(a, c, times, freqs, prov);
   }
-  sift::io::Table t;
-  t.names.push_back("time_s");
-  t.columns.push_back(times);
-  for (std::size_t b = 0; b < bins; ++b)
-    for (std::size_t c = 0; c < per_bin; ++c) {
-      const std::string f = fmt::format("{}", freqs[b]);
-      t.names.push_back(a.complex ? (c == 0 ? "re_" : "im_") + f : f);
-      std::vector<double> col(frames);
-      for (std::size_t k = 0; k < frames; ++k) col[k] = cells[(k * bins + b) * per_bin + c];
-      t.columns.push_back(std::move(col));
-    }
-  t.nan_is_missing = a.in.allow_nonfinite;  // NaN samples, let through, give NaN cells
-  sift::io::write_csv(a.output, t, prov);
 }
 
 void setup(sift::cli::Command& app, sift::cli::Globals& g) {
