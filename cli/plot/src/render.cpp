@@ -401,24 +401,10 @@ double cell_extent(double total, double margins, std::size_t count, const char* 
   return e;
 }
 
-FigureLayout layout_with(cairo_t* cr, const Figure& fig, double width, double height) {
-  fig.validate();
-  const double lo = kMinPictureSide, hi = kMaxPictureSide;
-  if (!(width >= lo && width <= hi && height >= lo && height <= hi)) {
-    throw std::invalid_argument(fmt::format("plot::render: size {} x {} not in [{}, {}] x [{}, {}]",
-                                            width, height, lo, hi, lo, hi));
-  }
-  FigureLayout L;
-  L.width = width;
-  L.height = height;
+/// The panels' axis ranges (shared axes take the union of the panels' data) and which axes show
+/// their tick labels.
+void layout_ranges(const Figure& fig, std::size_t cols, std::size_t rows, FigureLayout& L) {
   const std::size_t n = fig.panels.size();
-  const std::size_t cols = fig.columns;
-  const std::size_t rows = (n + cols - 1) / cols;
-  L.font_size = fig.font_size > 0.0 ? fig.font_size : auto_font_size(width, height, cols, rows);
-  const Style st(L.font_size);
-  L.panels.resize(n);
-
-  // Axis ranges (shared axes take the union of the panels' data).
   std::vector<Extent> ex(n), ey(n);
   std::vector<bool> pad_x(n), pad_y(n);
   Extent all_x, all_y;
@@ -462,38 +448,43 @@ FigureLayout layout_with(cairo_t* cr, const Figure& fig, double width, double he
     pl.x.show_labels = !fig.share_x || r + 1 == rows || p + cols >= n;
     pl.y.show_labels = !fig.share_y || c == 0;
   }
+}
 
-  // Colour scales.
-  std::vector<const Heatmap*> maps;
-  for (const Panel& pan : fig.panels) {
-    if (pan.heatmap) maps.push_back(&*pan.heatmap);
-  }
-  const bool shared_bar = fig.shared_colorbar && !maps.empty();
-  Range shared_range;
-  if (shared_bar) shared_range = color_limits(maps);
+/// Room above and below each row's data areas: the heights of text rows do not depend on the
+/// tick values.
+struct RowMargins {
+  std::vector<double> top, bottom;
+};
 
-  // Vertical layout: the heights of text rows do not depend on the tick values.
-  const double fig_title_h = fig.title.empty() ? 0.0 : st.title_fs * 1.5;
+RowMargins row_margins(const Figure& fig, const FigureLayout& L, const Style& st, std::size_t cols,
+                       std::size_t rows) {
+  const std::size_t n = fig.panels.size();
   const bool any_ptitle = std::any_of(fig.panels.begin(), fig.panels.end(),
                                       [](const Panel& p) { return !p.title.empty(); });
-  std::vector<double> top(rows, 0.0), bottom(rows, 0.0);
+  RowMargins m{std::vector<double>(rows, 0.0), std::vector<double>(rows, 0.0)};
   for (std::size_t r = 0; r < rows; ++r) {
-    top[r] = any_ptitle ? st.ptitle_fs * 1.7 : (r == 0 ? st.fs * 0.6 : st.fs * 0.5);
+    m.top[r] = any_ptitle ? st.ptitle_fs * 1.7 : (r == 0 ? st.fs * 0.6 : st.fs * 0.5);
     bool labels = false, xlabel = false;
     for (std::size_t c = 0; c < cols && r * cols + c < n; ++c) {
       const std::size_t p = r * cols + c;
       labels = labels || L.panels[p].x.show_labels;
       xlabel = xlabel || (L.panels[p].x.show_labels && !fig.panels[p].x.label.empty());
     }
-    bottom[r] = labels
-                    ? st.tick + st.gap + st.fs * 1.25 + (xlabel ? st.gap + st.label_fs * 1.25 : 0.0)
-                    : st.fs * 0.5;
+    m.bottom[r] =
+        labels ? st.tick + st.gap + st.fs * 1.25 + (xlabel ? st.gap + st.label_fs * 1.25 : 0.0)
+               : st.fs * 0.5;
   }
-  double sum_v = 2.0 * st.pad + fig_title_h;
-  for (std::size_t r = 0; r < rows; ++r) sum_v += top[r] + bottom[r];
-  const double plot_h = cell_extent(height, sum_v, rows, "height", "rows");
+  return m;
+}
 
-  // y ticks and colour-bar ticks (their widths set the horizontal margins).
+/// The y ticks and colour-bar ticks of every panel (their widths set the horizontal margins)
+/// and, for a shared colour bar, its ticks over all rows; returns the room the shared bar takes
+/// on the right (0 without one).
+double fit_vertical_ticks(cairo_t* cr, const Figure& fig, const Style& st, const RowMargins& m,
+                          double plot_h, bool shared_bar, const Range& shared_range,
+                          FigureLayout& L) {
+  const std::size_t n = fig.panels.size();
+  const std::size_t rows = m.top.size();
   for (std::size_t p = 0; p < n; ++p) {
     PanelLayout& pl = L.panels[p];
     fit_ticks(cr, st, pl.y, plot_h, false);
@@ -505,25 +496,31 @@ FigureLayout layout_with(cairo_t* cr, const Figure& fig, double width, double he
       fit_ticks(cr, st, pl.color, plot_h, false);
     }
   }
-  double shared_room = 0.0;
-  if (shared_bar) {
-    L.shared_color = L.panels[0].color;
-    for (const auto& pl : L.panels) {
-      if (pl.color.labels.size() > 0) {
-        L.shared_color = pl.color;
-        break;
-      }
+  if (!shared_bar) return 0.0;
+  L.shared_color = L.panels[0].color;
+  for (const auto& pl : L.panels) {
+    if (pl.color.labels.size() > 0) {
+      L.shared_color = pl.color;
+      break;
     }
-    const double bar_h = plot_h * static_cast<double>(rows) + [&] {
-      double s = 0.0;
-      for (std::size_t r = 0; r + 1 < rows; ++r) s += bottom[r] + top[r + 1];
-      return s;
-    }();
-    fit_ticks(cr, st, L.shared_color, bar_h, false);
-    shared_room = colorbar_room(cr, st, L.shared_color, true);
   }
+  double gaps = 0.0;  // between the rows, summed first (as the bar's height always was)
+  for (std::size_t r = 0; r + 1 < rows; ++r) gaps += m.bottom[r] + m.top[r + 1];
+  const double bar_h = plot_h * static_cast<double>(rows) + gaps;
+  fit_ticks(cr, st, L.shared_color, bar_h, false);
+  return colorbar_room(cr, st, L.shared_color, true);
+}
 
-  std::vector<double> left(cols, 0.0), right(cols, 0.0), label_w(cols, 0.0);
+/// Room left and right of each column's data areas, and the widest y tick label of each.
+struct ColumnMargins {
+  std::vector<double> left, right, label_w;
+};
+
+ColumnMargins column_margins(cairo_t* cr, const Figure& fig, const FigureLayout& L, const Style& st,
+                             std::size_t cols, std::size_t rows, bool shared_bar) {
+  const std::size_t n = fig.panels.size();
+  ColumnMargins m{std::vector<double>(cols, 0.0), std::vector<double>(cols, 0.0),
+                  std::vector<double>(cols, 0.0)};
   for (std::size_t c = 0; c < cols; ++c) {
     double lw = 0.0, rw = 0.0;
     bool ylabel = false, ylabels = false;
@@ -539,32 +536,71 @@ FigureLayout layout_with(cairo_t* cr, const Figure& fig, double width, double he
         rw = std::max(rw, colorbar_room(cr, st, pl.color, true));
       }
     }
-    label_w[c] = lw;
-    left[c] =
+    m.label_w[c] = lw;
+    m.left[c] =
         ylabels ? st.tick + st.gap + lw + (ylabel ? st.gap + st.label_fs * 1.3 : 0.0) : st.fs * 0.9;
     // Room for half of the last x tick label, which may stick out to the right.
-    right[c] = std::max(rw, st.fs * 1.6);
+    m.right[c] = std::max(rw, st.fs * 1.6);
   }
+  return m;
+}
+
+FigureLayout layout_with(cairo_t* cr, const Figure& fig, double width, double height) {
+  fig.validate();
+  const double lo = kMinPictureSide, hi = kMaxPictureSide;
+  if (!(width >= lo && width <= hi && height >= lo && height <= hi)) {
+    throw std::invalid_argument(fmt::format("plot::render: size {} x {} not in [{}, {}] x [{}, {}]",
+                                            width, height, lo, hi, lo, hi));
+  }
+  FigureLayout L;
+  L.width = width;
+  L.height = height;
+  const std::size_t n = fig.panels.size();
+  const std::size_t cols = fig.columns;
+  const std::size_t rows = (n + cols - 1) / cols;
+  L.font_size = fig.font_size > 0.0 ? fig.font_size : auto_font_size(width, height, cols, rows);
+  const Style st(L.font_size);
+  L.panels.resize(n);
+  layout_ranges(fig, cols, rows, L);
+
+  // Colour scales.
+  std::vector<const Heatmap*> maps;
+  for (const Panel& pan : fig.panels) {
+    if (pan.heatmap) maps.push_back(&*pan.heatmap);
+  }
+  const bool shared_bar = fig.shared_colorbar && !maps.empty();
+  Range shared_range;
+  if (shared_bar) shared_range = color_limits(maps);
+
+  // Heights first (they do not depend on the ticks), then the ticks, then the widths.
+  const double fig_title_h = fig.title.empty() ? 0.0 : st.title_fs * 1.5;
+  const RowMargins rm = row_margins(fig, L, st, cols, rows);
+  double sum_v = 2.0 * st.pad + fig_title_h;
+  for (std::size_t r = 0; r < rows; ++r) sum_v += rm.top[r] + rm.bottom[r];
+  const double plot_h = cell_extent(height, sum_v, rows, "height", "rows");
+  const double shared_room =
+      fit_vertical_ticks(cr, fig, st, rm, plot_h, shared_bar, shared_range, L);
+  const ColumnMargins cm = column_margins(cr, fig, L, st, cols, rows, shared_bar);
   double sum_h = 2.0 * st.pad + shared_room;
-  for (std::size_t c = 0; c < cols; ++c) sum_h += left[c] + right[c];
+  for (std::size_t c = 0; c < cols; ++c) sum_h += cm.left[c] + cm.right[c];
   const double plot_w = cell_extent(width, sum_h, cols, "width", "columns");
 
   // Place the data areas on whole device units.
   std::vector<double> col_x(cols), row_y(rows);
   double x = st.pad;
   for (std::size_t c = 0; c < cols; ++c) {
-    col_x[c] = std::round(x + left[c]);
-    x += left[c] + plot_w + right[c];
+    col_x[c] = std::round(x + cm.left[c]);
+    x += cm.left[c] + plot_w + cm.right[c];
   }
   double y = st.pad + fig_title_h;
   for (std::size_t r = 0; r < rows; ++r) {
-    row_y[r] = std::round(y + top[r]);
-    y += top[r] + plot_h + bottom[r];
+    row_y[r] = std::round(y + rm.top[r]);
+    y += rm.top[r] + plot_h + rm.bottom[r];
   }
   for (std::size_t p = 0; p < n; ++p) {
     PanelLayout& pl = L.panels[p];
     pl.plot = {col_x[p % cols], row_y[p / cols], plot_w, plot_h};
-    pl.y_label_x = pl.plot.x - st.tick - st.gap - label_w[p % cols] - st.gap;
+    pl.y_label_x = pl.plot.x - st.tick - st.gap - cm.label_w[p % cols] - st.gap;
     fit_ticks(cr, st, pl.x, plot_w, true);
     if (fig.panels[p].heatmap && !shared_bar) {
       pl.colorbar = Rect{std::round(pl.plot.x + pl.plot.w + st.cb_gap), pl.plot.y,
