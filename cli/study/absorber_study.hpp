@@ -34,11 +34,11 @@ constexpr double kModifiedHigh = 1.3;  // "and the maximum frequency is increase
 
 /// Table 4: the dominant-excitation band of a gear, Hz (the paper's claim, used as an input
 /// for the "band" reading of the following scheme).
-struct Band {
+struct GearBand {
   int gear;
   double lo, hi;
 };
-constexpr std::array<Band, 2> kTable4{{{2, 180.0, 420.0}, {4, 420.0, 680.0}}};
+constexpr std::array<GearBand, 2> kTable4{{{2, 180.0, 420.0}, {4, 420.0, 680.0}}};
 
 [[nodiscard]] double band_lo(int gear);
 [[nodiscard]] double band_hi(int gear);
