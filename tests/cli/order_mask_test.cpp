@@ -130,14 +130,21 @@ TEST(OrderMasks, SeparateTheOrdersOfALinearSweep) {
   EXPECT_THAT(ens.err, HasSubstr("--method emd only"));
 }
 
+/// The demo's 2 -> 3 shift at 954.93 rpm (orders 2 and 4 at 31.83 and 63.66 Hz), 3 s at 2 kHz,
+/// the relative acceleration and the engine speed.
+constexpr double kDemoRpm = 954.93;
+void simulate_demo_shift(const std::string& trace) {
+  const auto s = run_sift({"simulate", "shift", "--from", "2", "--to", "3", "--rpm",
+                           std::to_string(kDemoRpm), "--duration", "3", "--fs", "2000",
+                           "--channels", "time_s,accel_J2-accel_J1,rpm", "-o", trace, "--quiet"});
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+}
+
 TEST(OrderMasks, TheShiftsMarginalPeaksAreTheOrders) {
   TempDir dir;
-  const double rpm = 954.93;
   const std::string trace = dir / "shift.csv";
-  const auto s = run_sift({"simulate", "shift", "--from", "2", "--to", "3", "--rpm",
-                           std::to_string(rpm), "--duration", "3", "--fs", "2000", "--channels",
-                           "time_s,accel_J2-accel_J1,rpm", "-o", trace, "--quiet"});
-  ASSERT_EQ(s.exit_code, 0) << s.err;
+  ASSERT_NO_FATAL_FAILURE(simulate_demo_shift(trace));
+  const double rpm = kDemoRpm;
   const auto m = run_sift({"marginal", trace, "--channel", "accel_J2-accel_J1", "--mask",
                            "orders:4,2", "--rpm-column", "rpm", "--fmax", "150", "--bins", "600",
                            "-o", dir / "m.csv", "--quiet"});
@@ -162,12 +169,9 @@ TEST(OrderMasks, TheShiftsTwoDominantTracksFollowTheOrders) {
   // 2 -> 3 shift the two strongest ridges sit on orders 2 and 4 (31.83 and 63.66 Hz) at nearly
   // every step. Measured: medians 31.84 and 63.63 Hz, 98-99 % of the steps with a value.
   TempDir dir;
-  const double rpm = 954.93;
   const std::string trace = dir / "shift.csv";
-  const auto s = run_sift({"simulate", "shift", "--from", "2", "--to", "3", "--rpm",
-                           std::to_string(rpm), "--duration", "3", "--fs", "2000", "--channels",
-                           "time_s,accel_J2-accel_J1,rpm", "-o", trace, "--quiet"});
-  ASSERT_EQ(s.exit_code, 0) << s.err;
+  ASSERT_NO_FATAL_FAILURE(simulate_demo_shift(trace));
+  const double rpm = kDemoRpm;
   const auto d = run_sift({"dominant", trace, "--channel", "accel_J2-accel_J1", "--mask",
                            "orders:4,2", "--rpm-column", "rpm", "--tracks", "2", "--fmax", "150",
                            "-o", dir / "t.csv", "--quiet"});
