@@ -10,6 +10,7 @@
 #endif
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "app/args.hpp"
 #include "app/command.hpp"
@@ -43,6 +44,34 @@ int fail(const char* message, int code) {
   return code;
 }
 
+/// The commands whose options the command line needs. Building every command's option tree is
+/// more than half of what `sift --version` costs (9 M of 17 M instructions, the rest the dynamic
+/// loader), so: the named command alone when the first word that is not a root option (nor the
+/// value of --max-memory) is a command's name; none for a bare --version; all otherwise, for
+/// the list of `sift --help` and the message of an unknown command.
+std::vector<sift::cli::CommandEntry> commands_to_build(int argc, char** argv) {
+  using sift::cli::CommandEntry;
+  std::vector<CommandEntry> all = sift::cli::sorted(sift::cli::command_registry());
+  bool version = false, help = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--") break;
+    if (a == "-V" || a == "--version") version = true;
+    if (a == "-h" || a == "--help") help = true;
+    if (a == "--max-memory") {
+      ++i;  // its value
+      continue;
+    }
+    if (!a.empty() && a[0] == '-') continue;
+    for (const CommandEntry& c : all) {
+      if (a == c.name) return {c};
+    }
+    return all;  // an unknown word: the full table names it as such
+  }
+  if (version && !help) return {};
+  return all;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -69,7 +98,7 @@ int main(int argc, char** argv) {
 
   Command root{&app};
   add_memory_limit_option(root);
-  for (const auto& c : sorted(command_registry())) c.setup(root, globals);
+  for (const auto& c : commands_to_build(argc, argv)) c.setup(root, globals);
 
   try {
     // The commands run inside the parse (as CLI11 callbacks); everything they write lands
