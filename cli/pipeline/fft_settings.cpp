@@ -8,15 +8,15 @@
 #include <vector>
 
 #include "pipeline/errors.hpp"
+#include "pipeline/inputs.hpp"
 #include "sift/io/quote.hpp"
 
 namespace sift::cli {
 
 void apply_window(const WindowArgs& a, fft::WindowSpec& w) {
   if (a.window) {
-    try {
-      w.kind = fft::parse_window(*a.window);
-    } catch (const std::invalid_argument&) {
+    const auto kind = parse_name(fft::parse_window, *a.window);
+    if (!kind) {
       std::vector<std::string> names;
       for (int k = 0; k <= static_cast<int>(fft::Window::tukey); ++k) {
         names.push_back(fft::to_string(static_cast<fft::Window>(k)));
@@ -24,6 +24,7 @@ void apply_window(const WindowArgs& a, fft::WindowSpec& w) {
       throw InputError(fmt::format("--window {}: not a window; use one of {}",
                                    io::quoted(*a.window), fmt::join(names, ", ")));
     }
+    w.kind = *kind;
   }
   if (a.beta) w.beta = *a.beta;
   if (a.alpha) w.alpha = *a.alpha;

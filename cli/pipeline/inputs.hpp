@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,6 +18,17 @@
 #include "sift/io/writers.hpp"
 
 namespace sift::cli {
+
+/// `parse(text)` (a library's parse_<enum>), or empty where it refuses the name: the caller says
+/// what is wrong in the words of its option or configuration key.
+template <class E>
+[[nodiscard]] std::optional<E> parse_name(E (*parse)(std::string_view), std::string_view text) {
+  try {
+    return parse(text);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+}
 
 /// IN plus --fs, --channel, --allow-nonfinite.
 struct InputArgs {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "pipeline/errors.hpp"
+#include "pipeline/inputs.hpp"
 #include "sift/io/json.hpp"
 #include "sift/io/quote.hpp"
 
@@ -198,12 +199,12 @@ void read_engine(const Reader& rd, const json& j, sim::EngineTorque& e) {
   std::string phase;
   rd.field(j, path, "excitation", phase);
   if (!phase.empty()) {
-    try {
-      e.phase = sim::parse_excitation_phase(phase);
-    } catch (const std::invalid_argument&) {
+    const auto v = parse_name(sim::parse_excitation_phase, phase);
+    if (!v) {
       rd.fail(path + ".excitation",
               fmt::format("{} is not physical or paper_literal", io::quoted(phase)));
     }
+    e.phase = *v;
   }
 }
 
@@ -223,12 +224,12 @@ void read_absorber(const Reader& rd, const json& j, sim::Absorber& a) {
   std::string scheme;
   rd.field(*it, tp, "scheme", scheme);
   if (!scheme.empty()) {
-    try {
-      t.scheme = sim::parse_tuning_scheme(scheme);
-    } catch (const std::invalid_argument&) {
+    const auto v = parse_name(sim::parse_tuning_scheme, scheme);
+    if (!v) {
       rd.fail(tp + ".scheme",
               fmt::format("{} is not fixed, follow, modified or table", io::quoted(scheme)));
     }
+    t.scheme = *v;
   }
   rd.field(*it, tp, "frequency", t.frequency, Range::positive);
   rd.field(*it, tp, "order", t.order, Range::positive);
@@ -424,11 +425,8 @@ json powertrain_to_json(const dual_clutch::Parameters& p) {
 }
 
 sim::InertiaVariant variant_of(const std::string& name) {
-  try {
-    return sim::parse_inertia_variant(name);
-  } catch (const std::invalid_argument&) {
-    throw InputError(fmt::format("--variant {}: use consistent or paper", io::quoted(name)));
-  }
+  if (const auto v = parse_name(sim::parse_inertia_variant, name)) return *v;
+  throw InputError(fmt::format("--variant {}: use consistent or paper", io::quoted(name)));
 }
 
 std::vector<int> parse_gears(const std::string& text, const dual_clutch::Parameters& p,

@@ -13,6 +13,7 @@
 
 #include "pipeline/budget.hpp"
 #include "pipeline/errors.hpp"
+#include "pipeline/inputs.hpp"
 #include "sift/io/limits.hpp"
 #include "sift/io/progress.hpp"
 #include "sift/io/quote.hpp"
@@ -135,12 +136,12 @@ Simulation simulate_trace(const SimulationArgs& a, const std::string& path, cons
   Simulation out;
   dual_clutch::Parameters p = load_powertrain(a.powertrain.config);
   if (!a.excitation.empty()) {
-    try {
-      p.engine.phase = sim::parse_excitation_phase(a.excitation);
-    } catch (const std::invalid_argument&) {
+    const auto v = parse_name(sim::parse_excitation_phase, a.excitation);
+    if (!v) {
       throw InputError(
           fmt::format("--excitation {}: use physical or paper-literal", io::quoted(a.excitation)));
     }
+    p.engine.phase = *v;
   }
 
   const bool sweep = a.scenario == "sweep";
@@ -337,14 +338,12 @@ FrfTable frf_table(const FrfArgs& a) {
     f[k] = a.log ? a.fmin * std::pow(a.fmax / a.fmin, u) : a.fmin + (a.fmax - a.fmin) * u;
   }
   f.back() = a.fmax;
-  sim::Response q{};
-  try {
-    q = sim::parse_response(a.quantity);
-  } catch (const std::invalid_argument&) {
+  const auto q = parse_name(sim::parse_response, a.quantity);
+  if (!q) {
     throw InputError(
         fmt::format("--quantity {}: use angle, velocity or acceleration", io::quoted(a.quantity)));
   }
-  const auto h = sim::frf(lin, a.input, out, f, q);
+  const auto h = sim::frf(lin, a.input, out, f, *q);
   io::Table t;
   t.names = {"freq_hz", "magnitude", "phase_deg", "real", "imag"};
   t.columns.assign(5, {});
