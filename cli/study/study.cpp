@@ -57,7 +57,7 @@ Context::Context(fs::path dir, Options opts) : dir_(std::move(dir)), opts_(std::
 
 std::string Context::path(const std::string& name) {
   const fs::path p = dir_ / name;
-  fs::create_directories(p.parent_path());
+  io::AtomicFolder::create_folders(p.parent_path().string());
   files_.push_back(name);
   return p.string();
 }

@@ -533,6 +533,14 @@ void OutputTransaction::commit() {
   }
 }
 
+void AtomicFolder::create_folders(const std::string& folder) {
+  auto& reg = registry();
+  const std::lock_guard lock(reg.m);
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) throw Error(fmt::format("{}: cannot create the folder: {}", folder, ec.message()));
+}
+
 std::size_t remove_temporaries_for_exit() noexcept {
   auto& reg = registry();
   reg.m.lock();  // never unlocked: the process is ending, and no temporary may appear now

@@ -65,6 +65,11 @@ class AtomicFolder {
 
   /// Where to write the results until commit().
   [[nodiscard]] const std::string& work_path() const noexcept { return work_; }
+  /// Creates `folder` (inside work_path()) and its parents, as AtomicFile creates its
+  /// temporaries: under the lock the interrupt cleanup takes, so that once a run is being
+  /// interrupted this waits for the end of the process instead of making the folder again
+  /// after the cleanup removed it.
+  static void create_folders(const std::string& folder);
   /// Moves the results into place — now, or when the current OutputTransaction commits.
   void commit();
 
