@@ -13,22 +13,12 @@
 
 #include "pipeline/errors.hpp"
 #include "pipeline/globals.hpp"
+#include "pipeline/parse_name.hpp"
 #include "sift/fft/types.hpp"
 #include "sift/io/signal.hpp"
 #include "sift/io/writers.hpp"
 
 namespace sift::cli {
-
-/// `parse(text)` (a library's parse_<enum>), or empty where it refuses the name: the caller says
-/// what is wrong in the words of its option or configuration key.
-template <class E>
-[[nodiscard]] std::optional<E> parse_name(E (*parse)(std::string_view), std::string_view text) {
-  try {
-    return parse(text);
-  } catch (const std::invalid_argument&) {
-    return std::nullopt;
-  }
-}
 
 /// IN plus --fs, --channel, --allow-nonfinite.
 struct InputArgs {

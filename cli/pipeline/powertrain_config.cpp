@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "pipeline/errors.hpp"
-#include "pipeline/inputs.hpp"
+#include "pipeline/parse_name.hpp"
 #include "sift/io/json.hpp"
 #include "sift/io/quote.hpp"
 
