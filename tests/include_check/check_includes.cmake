@@ -8,7 +8,8 @@
 #   no public header (*/include/**) includes fftw3.h, a SUNDIALS header, sndfile.h or cairo;
 #   fftw3.h appears in one source file of fft/ only; SUNDIALS headers appear only in sim/src/cvode/,
 #   and CVODE's own (cvode/cvode*.h) in one source file there (the integrator);
-#   sndfile.h only in cli/io/src, cairo only in cli/plot/src, CLI11 in two files of cli/app only.
+#   sndfile.h in one file of cli/io/src (the loader), cairo in one of cli/plot/src/cairo (the
+#   picture module), CLI11 in two files of cli/app only.
 # Usage: cmake -DROOT=<tree> -P check_includes.cmake
 if(NOT ROOT)
   message(FATAL_ERROR "check_includes: pass -DROOT=<source tree>")
@@ -98,8 +99,8 @@ if(n GREATER 1)
   list(APPEND violations "CVODE's headers are included by ${n} files (at most 1): ${cvode_users}")
 endif()
 count_includers(cli "CLI/" 2 "CLI11")
-count_includers(cli "sndfile" 2 "libsndfile")
-count_includers(cli "cairo" 1 "cairo")
+count_includers(cli "sndfile\\.h" 1 "libsndfile (loaded by cli/io/src/sndfile_api)")
+count_includers(cli "cairo" 1 "cairo (the picture module, cli/plot/src/cairo/)")
 
 if(violations)
   list(JOIN violations "\n  " text)

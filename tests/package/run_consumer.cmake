@@ -19,6 +19,18 @@ if(MODE STREQUAL "find_package")
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "install into ${WORK}/prefix failed (${rc})")
   endif()
+  # The installed program finds what it loads on first use (libsndfile, and the picture module
+  # under <libdir>/sift) from where it was installed, not from the build or the source tree.
+  set(sift ${WORK}/prefix/bin/sift)
+  execute_process(COMMAND ${sift} simulate sweep --duration 0.2 --fs 2000 --channels accel_J2
+                          -o ${WORK}/trace.wav --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(rc EQUAL 0)
+    execute_process(COMMAND ${sift} stft ${WORK}/trace.wav --png ${WORK}/trace.png --quiet
+                    RESULT_VARIABLE rc ERROR_VARIABLE err)
+  endif()
+  if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK}/trace.png)
+    message(FATAL_ERROR "the installed sift could not write audio and draw it (${rc}): ${err}")
+  endif()
   set(project_dir ${SOURCE}/consumer)
   set(configure_args -DCMAKE_PREFIX_PATH=${WORK}/prefix)
 elseif(MODE STREQUAL "subdirectory")

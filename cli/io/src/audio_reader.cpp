@@ -3,7 +3,6 @@
 // libsndfile reads. Integer PCM is scaled to [-1, 1) (libsndfile's normalisation); float data
 // is returned as stored. Files are read in blocks of at most 256 Ki samples (2 MB).
 #include <fmt/core.h>
-#include <sndfile.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,12 +19,13 @@
 #include "sift/io/paths.hpp"
 #include "sift/io/quote.hpp"
 #include "sift/io/signal.hpp"
+#include "sndfile_api.hpp"
 
 namespace sift::io {
 namespace {
 
 struct SndfileCloser {
-  void operator()(SNDFILE* f) const noexcept { sf_close(f); }
+  void operator()(SNDFILE* f) const noexcept { detail::sndfile().close(f); }
 };
 using SndfilePtr = std::unique_ptr<SNDFILE, SndfileCloser>;
 
@@ -35,10 +35,11 @@ std::string format_name(int format) {
   SF_FORMAT_INFO sub{};
   sub.format = format & SF_FORMAT_SUBMASK;
   std::string name = "audio";
-  if (sf_command(nullptr, SFC_GET_FORMAT_INFO, &major, sizeof major) == 0 && major.name) {
+  if (detail::sndfile().command(nullptr, SFC_GET_FORMAT_INFO, &major, sizeof major) == 0 &&
+      major.name) {
     name = major.name;
   }
-  if (sf_command(nullptr, SFC_GET_FORMAT_INFO, &sub, sizeof sub) == 0 && sub.name) {
+  if (detail::sndfile().command(nullptr, SFC_GET_FORMAT_INFO, &sub, sizeof sub) == 0 && sub.name) {
     name += fmt::format(", {}", sub.name);
   }
   return name;
@@ -46,7 +47,7 @@ std::string format_name(int format) {
 
 void check_truncation(SNDFILE* file, const std::string& path, std::size_t frames_read) {
   std::string log(1 << 14, '\0');
-  sf_command(file, SFC_GET_LOG_INFO, log.data(), static_cast<int>(log.size()));
+  detail::sndfile().command(file, SFC_GET_LOG_INFO, log.data(), static_cast<int>(log.size()));
   std::string_view rest(log.c_str());
   while (!rest.empty()) {
     const std::size_t eol = rest.find('\n');
@@ -161,7 +162,7 @@ Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
   std::size_t total = 0;
   while (true) {
     const sf_count_t got =
-        sf_readf_double(file, block.data(), static_cast<sf_count_t>(block_frames));
+        detail::sndfile().readf_double(file, block.data(), static_cast<sf_count_t>(block_frames));
     if (got <= 0) break;
     const auto n = static_cast<std::size_t>(got);
     for (std::size_t i = 0; i < n; ++i) {
@@ -169,9 +170,9 @@ Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
     }
     total += n;
   }
-  if (sf_error(file) != SF_ERR_NO_ERROR) {
+  if (detail::sndfile().error(file) != SF_ERR_NO_ERROR) {
     throw Error(fmt::format("{}: read failed after {} frames: {}", where, total,
-                            printable(sf_strerror(file))));
+                            printable(detail::sndfile().strerror(file))));
   }
   if (total < frames) {
     throw Error(
@@ -189,7 +190,7 @@ Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
       {SF_STR_ALBUM, "album"},       {SF_STR_LICENSE, "license"}, {SF_STR_GENRE, "genre"}};
   for (const auto& [id, key] : kStrings) {
     // Kept printable (io::printable): metadata is printed (sift info) and written to JSON.
-    if (const char* v = sf_get_string(file, id); v != nullptr && *v != '\0') {
+    if (const char* v = detail::sndfile().get_string(file, id); v != nullptr && *v != '\0') {
       s.metadata[key] = printable(v);
     }
   }
@@ -291,10 +292,10 @@ Signal read_audio(const std::string& path, const ReadOptions& opts) {
         size, path);
   }
   SF_INFO info{};
-  SndfilePtr file(sf_open(path.c_str(), SFM_READ, &info));
+  SndfilePtr file(detail::sndfile().open(path.c_str(), SFM_READ, &info));
   if (!file) {
     throw Error(fmt::format("{}: not a readable audio file ({})", printable(path),
-                            printable(sf_strerror(nullptr))));
+                            printable(detail::sndfile().strerror(nullptr))));
   }
   return read_opened(file.get(), info, path, size, opts);
 }
@@ -310,10 +311,10 @@ Signal parse_audio(const std::string& bytes, const std::string& name, const Read
   SF_VIRTUAL_IO io{&mem_length, &mem_seek, &mem_read, &mem_write, &mem_tell};
   MemoryFile mem{&bytes};
   SF_INFO info{};
-  SndfilePtr file(sf_open_virtual(&io, SFM_READ, &info, &mem));
+  SndfilePtr file(detail::sndfile().open_virtual(&io, SFM_READ, &info, &mem));
   if (!file) {
     throw Error(fmt::format("{}: not a readable audio file ({})", printable(name),
-                            printable(sf_strerror(nullptr))));
+                            printable(detail::sndfile().strerror(nullptr))));
   }
   return read_opened(file.get(), info, name, bytes.size(), opts);
 }

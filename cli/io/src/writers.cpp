@@ -3,7 +3,6 @@
 
 #include <fmt/core.h>
 #include <fmt/format.h>
-#include <sndfile.h>
 
 #include <algorithm>
 #include <bit>
@@ -16,6 +15,7 @@
 #include "sift/io/npy.hpp"
 #include "sift/io/paths.hpp"
 #include "sift/version.hpp"
+#include "sndfile_api.hpp"
 
 namespace sift::io {
 namespace {
@@ -197,15 +197,17 @@ void write_audio(const std::string& path, const std::vector<std::vector<double>>
   }
   {
     struct Closer {
-      void operator()(SNDFILE* s) const noexcept { sf_close(s); }
+      void operator()(SNDFILE* s) const noexcept { detail::sndfile().close(s); }
     };
-    std::unique_ptr<SNDFILE, Closer> out(sf_open(f.temp_path().c_str(), SFM_WRITE, &info));
+    std::unique_ptr<SNDFILE, Closer> out(
+        detail::sndfile().open(f.temp_path().c_str(), SFM_WRITE, &info));
     if (!out) {
-      throw Error(fmt::format("{}: cannot write audio: {}", path, sf_strerror(nullptr)));
+      throw Error(
+          fmt::format("{}: cannot write audio: {}", path, detail::sndfile().strerror(nullptr)));
     }
-    sf_command(out.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
-    if (!comment.empty()) sf_set_string(out.get(), SF_STR_COMMENT, comment.c_str());
-    sf_set_string(out.get(), SF_STR_SOFTWARE, "sift " SIFT_VERSION_STRING);
+    detail::sndfile().command(out.get(), SFC_SET_CLIPPING, nullptr, SF_TRUE);
+    if (!comment.empty()) detail::sndfile().set_string(out.get(), SF_STR_COMMENT, comment.c_str());
+    detail::sndfile().set_string(out.get(), SF_STR_SOFTWARE, "sift " SIFT_VERSION_STRING);
     constexpr std::size_t kBlock = 1 << 15;
     const std::size_t nch = channels.size();
     std::vector<double> block(kBlock * nch);
@@ -214,9 +216,10 @@ void write_audio(const std::string& path, const std::vector<std::vector<double>>
       for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t c = 0; c < nch; ++c) block[i * nch + c] = channels[c][start + i];
       }
-      if (sf_writef_double(out.get(), block.data(), static_cast<sf_count_t>(n)) !=
+      if (detail::sndfile().writef_double(out.get(), block.data(), static_cast<sf_count_t>(n)) !=
           static_cast<sf_count_t>(n)) {
-        throw Error(fmt::format("{}: write failed: {}", path, sf_strerror(out.get())));
+        throw Error(
+            fmt::format("{}: write failed: {}", path, detail::sndfile().strerror(out.get())));
       }
     }
   }  // closed (and flushed) before the rename
