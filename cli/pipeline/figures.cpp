@@ -59,7 +59,7 @@ plot::Panel time_frequency_panel(plot::Heatmap map, std::string title, bool log_
   return p;
 }
 
-plot::Figure trace_stack(const io::Table& t, std::string title, std::size_t max_panels) {
+plot::Figure trace_stack(const io::TableView& t, std::string title, std::size_t max_panels) {
   if (t.columns.size() < 2) throw InputError("nothing to draw: the result has no value column");
   std::vector<plot::Panel> panels;
   const std::size_t n = std::min(t.columns.size() - 1, max_panels);
@@ -67,7 +67,8 @@ plot::Figure trace_stack(const io::Table& t, std::string title, std::size_t max_
     plot::Panel p;
     p.x.label = t.names.front() == "time_s" ? "time (s)" : t.names.front();
     p.y.label = t.names[c];
-    p.lines.push_back({.x = t.columns.front(), .y = t.columns[c]});
+    p.lines.push_back({.x = std::vector<double>(t.columns.front().begin(), t.columns.front().end()),
+                       .y = std::vector<double>(t.columns[c].begin(), t.columns[c].end())});
     p.legend = false;
     panels.push_back(std::move(p));
   }

@@ -46,7 +46,7 @@ void write_plot(const plot::Figure& fig, const PlotArgs& a);
 
 /// A stack of line panels sharing x: column 0 of the table is x (time), every other column
 /// gets a panel of its own, labelled with its name (IMFs and residue, simulated channels).
-[[nodiscard]] plot::Figure trace_stack(const io::Table& t, std::string title,
+[[nodiscard]] plot::Figure trace_stack(const io::TableView& t, std::string title,
                                        std::size_t max_panels = 12);
 
 }  // namespace sift::cli

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The parallel skeleton shared by EEMD, CEEMDAN and ICEEMDAN: members are computed on any
-// number of OpenMP threads, each in its own state, and reduced strictly in member order on the
-// calling thread, so the floating-point sums, hence the results, are bitwise the same for 1, 2
-// or N threads. Exceptions are caught in the workers and rethrown on the caller.
+// number of OpenMP threads, each in its own state, and reduced strictly in member order, one at
+// a time, so the floating-point sums, hence the results, are bitwise the same for 1, 2 or N
+// threads. Exceptions are caught in the workers and rethrown on the caller.
 #pragma once
 
 #include <omp.h>
@@ -27,14 +27,16 @@ inline int resolve_threads(std::size_t threads) noexcept {
 }
 
 /// For each member i in [0, count): work(i, state) in parallel, then reduce(i, state) in
-/// increasing i, one at a time, on the calling thread. Members are handed out in increasing
-/// order to whichever thread is free; each runs in one of a ring of a few states per thread
-/// (made once per slot with make(); member i uses slot i % slots, free again once member
-/// i - slots has been reduced). The calling thread works on members too and, between them,
-/// reduces every member that is done, in order, while the other threads go on working: no
-/// barrier between members, so no thread waits for a slower one or for the reduction, which
-/// matters on a loaded machine. work(i, .) must not depend on what a state held before, so the
-/// result is the same for any thread count.
+/// increasing i, one at a time. Members are handed out in increasing order to whichever thread
+/// is free; each runs in one of a ring of a few states per thread (made once per slot with
+/// make(); member i uses slot i % slots, free again once member i - slots has been reduced).
+/// Whichever thread finishes a member then reduces, in order, every member that is done, unless
+/// another thread is reducing already (then it goes on working): no barrier between members and
+/// no thread that only reduces, so no thread waits for a slower one, and a member is mostly
+/// reduced by the thread that computed it, while its IMFs are still in that core's cache (on
+/// the calling thread alone, a member computed on the other core was read back through the
+/// shared cache: 1.64x on two threads at 10 fixed siftings). work(i, .) must not depend on what
+/// a state held before, so the result is the same for any thread count.
 template <class State, class Make, class Work, class Reduce>
 void ordered_ensemble(std::size_t count, std::size_t threads, Make make, Work work, Reduce reduce) {
   if (count == 0) return;
@@ -48,6 +50,7 @@ void ordered_ensemble(std::size_t count, std::size_t threads, Make make, Work wo
   for (std::size_t s = 0; s < slots; ++s) done[s].store(0, std::memory_order_relaxed);
   std::atomic<std::size_t> next{0};     // the next member to hand out
   std::atomic<std::size_t> reduced{0};  // members reduced so far
+  std::atomic<bool> reducing{false};    // a thread is in drain()
   std::exception_ptr error;
   std::atomic<bool> failed{false};
   const auto fail = [&](std::exception_ptr e) {
@@ -57,28 +60,28 @@ void ordered_ensemble(std::size_t count, std::size_t threads, Make make, Work wo
     }
     failed.store(true);
   };
-  // On the calling thread only: reduces, in order, the members whose work is done.
+  // Reduces, in order, the members whose work is done, unless another thread is doing so.
   const auto drain = [&] {
+    if (reducing.exchange(true, std::memory_order_acquire)) return;
     for (std::size_t r = reduced.load(std::memory_order_relaxed); r < count; ++r) {
-      if (failed.load() || done[r % slots].load(std::memory_order_acquire) != r + 1) return;
+      if (failed.load() || done[r % slots].load(std::memory_order_acquire) != r + 1) break;
       try {
         reduce(r, *state[r % slots]);
       } catch (...) {
         fail(std::current_exception());
-        return;
+        break;
       }
       reduced.store(r + 1, std::memory_order_release);
     }
+    reducing.store(false, std::memory_order_release);
   };
 #pragma omp parallel num_threads(nthreads)
   {
-    const bool caller = omp_get_thread_num() == 0;  // the encountering thread
     for (;;) {
-      if (caller) drain();
       const std::size_t i = next.fetch_add(1);
       if (i >= count || failed.load()) break;
       while (reduced.load(std::memory_order_acquire) + slots <= i && !failed.load()) {
-        if (caller) drain();
+        drain();
         if (reduced.load(std::memory_order_acquire) + slots <= i) std::this_thread::yield();
       }
       if (failed.load()) break;
@@ -89,12 +92,13 @@ void ordered_ensemble(std::size_t count, std::size_t threads, Make make, Work wo
         break;
       }
       done[i % slots].store(i + 1, std::memory_order_release);
+      drain();
     }
-    if (caller) {
-      while (reduced.load(std::memory_order_relaxed) < count && !failed.load()) {
-        drain();
-        if (reduced.load(std::memory_order_relaxed) < count) std::this_thread::yield();
-      }
+    // The last members: whoever is free reduces them (a member done after a drain() that
+    // stopped short of it is picked up here).
+    while (reduced.load(std::memory_order_acquire) < count && !failed.load()) {
+      drain();
+      if (reduced.load(std::memory_order_acquire) < count) std::this_thread::yield();
     }
   }
   if (error) std::rethrow_exception(error);

@@ -355,11 +355,12 @@ TEST(BadInput, MissingOutputFolderLeavesNothing) {
   sift::io::Table t{{"x"}, {{1.0, 2.0}}};
   EXPECT_THAT(input_error_of([&] { sift::io::write_csv(d / "no/such/x.csv", t, {}); }),
               HasSubstr("output folder"));
-  EXPECT_THAT(
-      input_error_of([&] {
-        sift::io::write_audio(d / "loud.flac", {{0.5, 1.5}}, 1000, sift::io::AudioEncoding::pcm24);
-      }),
-      HasSubstr("within [-1, 1]"));
+  EXPECT_THAT(input_error_of([&] {
+                const std::vector<double> loud{0.5, 1.5};
+                sift::io::write_audio(d / "loud.flac", {loud}, 1000,
+                                      sift::io::AudioEncoding::pcm24);
+              }),
+              HasSubstr("within [-1, 1]"));
   expect_folder_holds(d, {});
 }
 

@@ -80,27 +80,31 @@ TEST(EnsembleTest, BitwiseIdenticalForOneTwoAndFourThreads) {
 
 TEST(EnsembleTest, ManyMembersOnThreeThreadsAndWithoutAvx2GiveTheSameBits) {
   // More members than the scheduler's ring of states (three per thread), so that states are
-  // reused while other members are still running; progress stays on the calling thread, in
-  // order; the baseline (SSE2) kernels give the bits of the AVX2 ones.
+  // reused while other members are still running; progress comes in order and one call at a
+  // time (from whichever thread reduces); the baseline (SSE2) kernels give the bits of the AVX2
+  // ones.
   const auto x = signal(700);
   const bool had = sift::hht::detail::avx2_enabled();
   for (const auto& m : kMethods) {
-    const auto caller = std::this_thread::get_id();
     std::size_t last = 0;
-    bool in_order = true, on_caller = true;
+    bool in_order = true;
+    std::atomic<int> inside{0};
+    std::atomic<bool> overlapped{false};
     EnsembleOptions o{.ensemble_size = 40, .seed = 5, .threads = 1};
     const Decomposition d1 = m.fn(x, o);
     o.threads = 3;
     o.progress = [&](std::size_t done, std::size_t) {
+      if (inside.fetch_add(1) != 0) overlapped = true;
       in_order = in_order && done == last + 1;
       last = done;
-      on_caller = on_caller && std::this_thread::get_id() == caller;
+      std::this_thread::yield();  // widen the window another call would overlap in
+      inside.fetch_sub(1);
     };
     const Decomposition d3 = m.fn(x, o);
     EXPECT_EQ(d1.imfs, d3.imfs) << m.name;
     EXPECT_EQ(d1.residual, d3.residual) << m.name;
     EXPECT_TRUE(in_order) << m.name;
-    EXPECT_TRUE(on_caller) << m.name;
+    EXPECT_FALSE(overlapped) << m.name;
     sift::hht::detail::set_avx2_enabled(false);
     o.progress = {};
     const Decomposition ds = m.fn(x, o);

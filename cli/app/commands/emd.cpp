@@ -61,19 +61,19 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  sift::io::Table t;
-  t.names.push_back("time_s");
+  // The result is written from where the decomposition left it: the table only points at it.
   std::vector<double> time(n);
   const double start = ch.start_time.value_or(0.0);
   for (std::size_t i = 0; i < n; ++i) time[i] = start + static_cast<double>(i) / ch.sample_rate;
-  t.columns.push_back(std::move(time));
+  sift::io::TableView t;
+  t.names.emplace_back("time_s");
+  t.columns.emplace_back(time);
   for (std::size_t k = 0; k < d.size(); ++k) {
     t.names.push_back(fmt::format("imf_{}", k + 1));
-    const auto c = d.imf(k);
-    t.columns.emplace_back(c.begin(), c.end());
+    t.columns.push_back(d.imf(k));
   }
-  t.names.push_back("residue");
-  t.columns.emplace_back(d.residual.data(), d.residual.data() + d.residual.size());
+  t.names.emplace_back("residue");
+  t.columns.emplace_back(d.residual.data(), static_cast<std::size_t>(d.residual.size()));
   const sift::io::Provenance prov = sift::cli::provenance(cmd, g);
   if (!a.output.empty()) sift::io::write_table(a.output, t, prov, ch.sample_rate);
   if (a.plot.wanted()) {

@@ -20,7 +20,7 @@
 namespace sift::io {
 namespace {
 
-void check_table(const Table& t, const std::string& path) {
+void check_table(const TableView& t, const std::string& path) {
   if (t.names.size() != t.columns.size()) {
     throw std::logic_error(fmt::format("{}: table has {} names for {} columns", path,
                                        t.names.size(), t.columns.size()));
@@ -62,7 +62,7 @@ bool is_audio_extension(const std::string& ext) {
          ext == ".ogg";
 }
 
-void write_csv(const std::string& path, const Table& t, const Provenance& p) {
+void write_csv(const std::string& path, const TableView& t, const Provenance& p) {
   check_table(t, path);
   AtomicFile f(path);
   fmt::memory_buffer buf;
@@ -120,29 +120,31 @@ void write_npy(const std::string& path, const Eigen::MatrixXd& m, bool nan_is_mi
   f.commit();
 }
 
-void write_npy_table(const std::string& path, const Table& t, const Provenance& p,
+void write_npy_table(const std::string& path, const TableView& t, const Provenance& p,
                      double sample_rate) {
   check_table(t, path);
   const std::size_t rows = t.rows();
   const std::size_t cols = t.columns.size();
-  // Column-major data: each column is contiguous, so the file says fortran_order True.
-  std::vector<double> data;
-  data.reserve(rows * cols);
-  for (const auto& c : t.columns) data.insert(data.end(), c.begin(), c.end());
   nlohmann::json side = {
       {"columns", t.names}, {"shape", {rows, cols}}, {"provenance", provenance_json(p)}};
   if (sample_rate > 0.0) side["sample_rate"] = sample_rate;
   // Both files are written to temporaries first and renamed only when both are complete.
   AtomicFile npy(path);
   AtomicFile json(path + ".json");
-  write_npy_to(npy, data.data(), rows, cols, true);
+  // Column-major data (fortran_order True): each column is contiguous in the file, so each is
+  // written from where it lies.
+  const std::string header = npy_header(rows, cols, true);
+  write_bytes(npy, header.data(), header.size());
+  for (const auto& c : t.columns) {
+    write_bytes(npy, reinterpret_cast<const char*>(c.data()), c.size() * sizeof(double));
+  }
   const std::string text = side.dump(2) + "\n";
   write_bytes(json, text.data(), text.size());
   json.commit();
   npy.commit();
 }
 
-void write_audio(const std::string& path, const std::vector<std::vector<double>>& channels,
+void write_audio(const std::string& path, const std::vector<std::span<const double>>& channels,
                  double sample_rate, AudioEncoding enc, const std::string& comment) {
   const std::string ext = extension_of(path);
   const int sub = enc == AudioEncoding::float32 ? SF_FORMAT_FLOAT : SF_FORMAT_PCM_24;
@@ -233,14 +235,15 @@ void write_json(const std::string& path, const nlohmann::json& j) {
   f.commit();
 }
 
-void write_table(const std::string& path, const Table& t, const Provenance& p, double sample_rate) {
+void write_table(const std::string& path, const TableView& t, const Provenance& p,
+                 double sample_rate) {
   const std::string ext = extension_of(path);
   if (ext == ".csv") {
     write_csv(path, t, p);
   } else if (ext == ".npy") {
     write_npy_table(path, t, p, sample_rate);
   } else if (is_audio_extension(ext)) {
-    std::vector<std::vector<double>> channels;
+    std::vector<std::span<const double>> channels;
     for (std::size_t c = 0; c < t.names.size(); ++c) {
       if (t.names[c] != "time_s") channels.push_back(t.columns[c]);
     }
@@ -256,7 +259,9 @@ void write_table(const std::string& path, const Table& t, const Provenance& p, d
   } else if (ext == ".json") {
     nlohmann::json j = {{"columns", t.names}, {"provenance", provenance_json(p)}};
     nlohmann::json data = nlohmann::json::object();
-    for (std::size_t c = 0; c < t.names.size(); ++c) data[t.names[c]] = t.columns[c];
+    for (std::size_t c = 0; c < t.names.size(); ++c) {
+      data[t.names[c]] = std::vector<double>(t.columns[c].begin(), t.columns[c].end());
+    }
     j["data"] = std::move(data);
     write_json(path, j);
   } else {

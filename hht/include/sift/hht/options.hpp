@@ -118,7 +118,8 @@ struct EmdOptions {
 };
 
 /// Called after each ensemble member has been reduced: `done` of `total` members-stages.
-/// Called on the calling thread (members are reduced there, in order), with `done` increasing.
+/// Called by whichever ensemble thread reduces the member (members are reduced one at a time, in
+/// order): never concurrently, with `done` increasing, each call ordered after the one before.
 using ProgressFn = std::function<void(std::size_t done, std::size_t total)>;
 
 /// Options of EEMD, CEEMDAN and ICEEMDAN.

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,14 +29,16 @@ enum class AudioEncoding { float32, pcm24 };
 /// unless the table says NaN means "no value" (Table::nan_is_missing).
 /// CSV: '#'-prefixed provenance lines, a header row of names, then the rows. Numbers are
 /// written with 17 significant digits (round-trip exact).
-void write_csv(const std::string& path, const Table& t, const Provenance& p);
+void write_csv(const std::string& path, const TableView& t, const Provenance& p);
 /// NPY 1.0 of a rows x cols matrix, little-endian '<f8'; refuses (std::runtime_error) ±Inf,
 /// and NaN unless `nan_is_missing`. Eigen matrices are column-major, so
 /// they are written with fortran_order True and no copy.
 void write_npy(const std::string& path, const Eigen::MatrixXd& m, bool nan_is_missing = false);
 /// A Table as an NPY matrix (rows x columns) plus `<path>.json` holding the column names,
 /// the sample rate (when > 0) and the provenance. `read_npy` reads both back.
-void write_npy_table(const std::string& path, const Table& t, const Provenance& p,
+/// The columns are written one after the other, straight from where they are (fortran_order
+/// True): nothing is copied.
+void write_npy_table(const std::string& path, const TableView& t, const Provenance& p,
                      double sample_rate = 0.0);
 /// True for the extensions write_audio takes: .wav .flac .aiff/.aif .rf64 .ogg.
 [[nodiscard]] bool is_audio_extension(const std::string& ext);
@@ -44,13 +47,14 @@ void write_npy_table(const std::string& path, const Table& t, const Provenance& 
 /// (lossy; `enc` ignored). The channels are written as given.
 /// Samples are written as they are: they must lie in [-1, 1] for PCM (else Error), so
 /// callers scale first and record the scale in the metadata comment.
-void write_audio(const std::string& path, const std::vector<std::vector<double>>& channels,
+void write_audio(const std::string& path, const std::vector<std::span<const double>>& channels,
                  double sample_rate, AudioEncoding enc, const std::string& comment = {});
+
 /// Pretty-printed JSON.
 void write_json(const std::string& path, const nlohmann::json& j);
 /// Chooses by extension: .csv, .npy (+ .json side file), audio (time column dropped, float32
 /// where the container allows it, else PCM_24; `sample_rate` must be given), .json.
-void write_table(const std::string& path, const Table& t, const Provenance& p,
+void write_table(const std::string& path, const TableView& t, const Provenance& p,
                  double sample_rate = 0.0);
 
 /// The provenance as JSON: {"command", "parameters": {...}, "sift_version"}.
