@@ -48,7 +48,7 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(FFTW3 REQUIRED)  # cmake/FindFFTW3.cmake (pkg-config); FFTW's own CMake package is broken
-find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode arkode nvecserial sunmatrixdense sunlinsoldense)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 include(warnings)  # sift_target_warnings()

@@ -51,6 +51,10 @@ constexpr std::array kStatusNames{N<Status>{"success", Status::success},
                                   N<Status>{"rhs_failure", Status::rhs_failure},
                                   N<Status>{"other_failure", Status::other_failure}};
 
+constexpr std::array kIntegratorNames{
+    N<Integrator>{"auto", Integrator::automatic}, N<Integrator>{"bdf", Integrator::bdf},
+    N<Integrator>{"erk", Integrator::erk}, N<Integrator>{"automatic", Integrator::automatic}};
+
 }  // namespace
 
 std::string to_string(Response v) { return detail::name_of(kResponseNames, v); }
@@ -80,6 +84,10 @@ TuningScheme parse_tuning_scheme(std::string_view name) {
 std::string to_string(Status v) { return detail::name_of(kStatusNames, v); }
 Status parse_status(std::string_view name) {
   return detail::value_of(kStatusNames, name, "sim::parse_status");
+}
+std::string to_string(Integrator v) { return detail::name_of(kIntegratorNames, v); }
+Integrator parse_integrator(std::string_view name) {
+  return detail::value_of(kIntegratorNames, name, "sim::parse_integrator");
 }
 
 }  // namespace sift::sim

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// The time-simulation driver: CVODE steps (one at a time), dense output onto the fixed output
-// grid, clutch events (settle the stick/slip modes, restart) and periodic re-basing of the
-// angle reference.
+// The time-simulation driver: integrator steps (one at a time; CVODE or ARKODE's ERKStep), dense
+// output onto the fixed output grid, clutch events (settle the stick/slip modes, restart) and
+// periodic re-basing of the angle reference.
 #include "sift/sim/simulate.hpp"
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #if defined(__linux__)
@@ -15,6 +16,7 @@
 
 #include "check.hpp"
 #include "check_text.hpp"
+#include "cvode/erk_integrator.hpp"
 #include "cvode/integrator.hpp"
 #include "model.hpp"
 
@@ -81,6 +83,12 @@ void advise_huge_pages(Eigen::MatrixXd& m) {
 #endif
 }
 
+/// Integrator::automatic resolved by measurement (docs/performance.md).
+Integrator choose_integrator(Integrator asked, std::size_t clutches) {
+  if (asked != Integrator::automatic) return asked;
+  return clutches > 0 ? Integrator::bdf : Integrator::erk;
+}
+
 }  // namespace
 
 SimResult simulate(const Network& net, const Drive& drive, const SolverOptions& opts,
@@ -144,13 +152,20 @@ SimResult simulate(const Network& net, const Drive& drive, const SolverOptions& 
   record(t0, y);
 
   System sys(model);
-  detail::CvodeIntegrator cv(sys, 2 * n,
-                             {.rtol = opts.rtol,
-                              .atol = opts.atol,
-                              .max_step = opts.max_step,
-                              .max_steps = opts.max_steps,
-                              .analytic_jacobian = opts.analytic_jacobian,
-                              .roots = nc});
+  const detail::IntegratorOptions io{.rtol = opts.rtol,
+                                     .atol = opts.atol,
+                                     .max_step = opts.max_step,
+                                     .max_steps = opts.max_steps,
+                                     .analytic_jacobian = opts.analytic_jacobian,
+                                     .roots = nc};
+  r.integrator = choose_integrator(opts.integrator, nc);
+  std::unique_ptr<detail::OdeIntegrator> integrator;
+  if (r.integrator == Integrator::erk) {
+    integrator = std::make_unique<detail::ErkIntegrator>(sys, 2 * n, io);
+  } else {
+    integrator = std::make_unique<detail::CvodeIntegrator>(sys, 2 * n, io);
+  }
+  detail::OdeIntegrator& cv = *integrator;
   cv.reset(t0, y);
   const bool rebasing = model.needs_rebase();
   double next_rebase = rebasing ? t0 + kRebaseInterval : t_last;
@@ -267,6 +282,7 @@ void append(SimResult& r, const SimResult& more) {
   r.events.insert(r.events.end(), more.events.begin(), more.events.end());
   r.final_state = more.final_state;
   r.status = more.status;
+  r.integrator = more.integrator;
   r.message = more.message;
   r.stats.steps += more.stats.steps;
   r.stats.rhs_evals += more.stats.rhs_evals;

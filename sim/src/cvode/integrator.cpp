@@ -1,16 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The only file that calls CVODE. Written against SUNDIALS 6.4.1; differences of 7.x are
-// guarded by SUNDIALS_VERSION_MAJOR. C callbacks never let an exception through: they store it
-// and return -1 (unrecoverable), and step() rethrows it. With SIFT_CVODE_WORKAROUNDS the
+// guarded by SUNDIALS_VERSION_MAJOR. The context, vectors and C callbacks are those of
+// sundials_support.hpp, shared with the ARKODE adapter. With SIFT_CVODE_WORKAROUNDS the
 // vectors, the matrix, the linear solver and the dense output are Sift's (vector_ops.hpp,
 // dense_lu.hpp, dense_output.hpp); without it, SUNDIALS' own.
 #include "integrator.hpp"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_config.h>
-#include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
@@ -25,25 +22,19 @@
 #include <vector>
 
 #include "../check.hpp"
+#include "sundials_support.hpp"
 
 #if SIFT_CVODE_WORKAROUNDS
 #include <optional>
 
 #include "dense_lu.hpp"
 #include "dense_output.hpp"
-#include "vector_ops.hpp"
 #endif
 
 namespace sift::sim::detail {
 
 namespace {
 
-struct ContextDeleter {
-  void operator()(SUNContext c) const noexcept { SUNContext_Free(&c); }
-};
-struct VectorDeleter {
-  void operator()(N_Vector v) const noexcept { N_VDestroy(v); }
-};
 struct MatrixDeleter {
   void operator()(SUNMatrix m) const noexcept { SUNMatDestroy(m); }
 };
@@ -83,17 +74,13 @@ Status status_of(int flag) {
 
 }  // namespace
 
-struct CvodeIntegrator::Impl {
-  OdeSystem& sys;
-  std::size_t n;
+struct CvodeIntegrator::Impl : Callbacks {
   IntegratorOptions opts;
-  std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
-  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y, dky;
+  ContextPtr ctx;
+  VectorPtr y, dky;
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A;
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> LS;
   std::unique_ptr<void, CvodeDeleter> mem;
-  std::exception_ptr error;
-  std::string message;
   Status status = Status::success;
   std::vector<int> found;
 #if SIFT_CVODE_WORKAROUNDS
@@ -104,7 +91,8 @@ struct CvodeIntegrator::Impl {
   double tstop = std::numeric_limits<double>::quiet_NaN();  // the stop time CVODE holds
   bool initialised = false;
 
-  Impl(OdeSystem& s, std::size_t size, const IntegratorOptions& o) : sys(s), n(size), opts(o) {}
+  Impl(OdeSystem& s, std::size_t size, const IntegratorOptions& o)
+      : Callbacks(s, size, o.roots), opts(o) {}
 
   void check(int flag, const char* what) const {
     if (flag < 0)
@@ -128,21 +116,9 @@ struct CvodeIntegrator::Impl {
   };
 #endif
 
-  std::span<double> view(N_Vector v) const { return {N_VGetArrayPointer(v), n}; }
-
-  static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
-    auto* self = static_cast<Impl*>(data);
-    try {
-      self->sys.rhs(t, self->view(y), self->view(ydot));
-      return 0;
-    } catch (...) {
-      self->error = std::current_exception();
-      return -1;
-    }
-  }
   static int jac_cb(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* data,
                     N_Vector /*t1*/, N_Vector /*t2*/, N_Vector /*t3*/) {
-    auto* self = static_cast<Impl*>(data);
+    auto* self = static_cast<Impl*>(static_cast<Callbacks*>(data));
     try {
       self->sys.jacobian(t, self->view(y), {SUNDenseMatrix_Data(J), self->n * self->n});
       return 0;
@@ -151,32 +127,6 @@ struct CvodeIntegrator::Impl {
       return -1;
     }
   }
-  static int root_cb(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
-    auto* self = static_cast<Impl*>(data);
-    try {
-      self->sys.roots(t, self->view(y), {g, self->opts.roots});
-      return 0;
-    } catch (...) {
-      self->error = std::current_exception();
-      return -1;
-    }
-  }
-#if SUNDIALS_VERSION_MAJOR >= 7
-  static void err_cb(int /*line*/, const char* func, const char* /*file*/, const char* msg,
-                     SUNErrCode /*code*/, void* data, SUNContext /*ctx*/) {
-    auto* self = static_cast<Impl*>(data);
-    self->message = std::string(func != nullptr ? func : "") + ": " + (msg != nullptr ? msg : "");
-  }
-#else
-  static void err_cb(int /*code*/, const char* module, const char* function, char* msg,
-                     void* data) {
-    auto* self = static_cast<Impl*>(data);
-    self->message = std::string(module != nullptr ? module : "") +
-                    "::" + (function != nullptr ? function : "") + ": " +
-                    (msg != nullptr ? msg : "");
-  }
-#endif
-
   void accumulate() {
     if (!initialised) return;
     const SolverStats s = current();
@@ -206,35 +156,20 @@ struct CvodeIntegrator::Impl {
 CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, std::size_t size, const IntegratorOptions& opts)
     : impl_(std::make_unique<Impl>(sys, size, opts)) {
   auto& d = *impl_;
-  SUNContext ctx = nullptr;
-#if SUNDIALS_VERSION_MAJOR >= 7
-  if (SUNContext_Create(SUN_COMM_NULL, &ctx) != 0)
-    throw std::runtime_error("sim: SUNContext_Create failed");
-#else
-  if (SUNContext_Create(nullptr, &ctx) != 0)
-    throw std::runtime_error("sim: SUNContext_Create failed");
-#endif
-  d.ctx.reset(ctx);
-#if SUNDIALS_VERSION_MAJOR >= 7
-  SUNContext_ClearErrHandlers(ctx);
-  SUNContext_PushErrHandler(ctx, &Impl::err_cb, &d);
-#endif
+  d.ctx = make_context(d);
+  SUNContext ctx = d.ctx.get();
   const auto n = static_cast<sunindextype>(size);
-  d.y.reset(N_VNew_Serial(n, ctx));
-  if (!d.y) throw std::runtime_error("sim: N_VNew_Serial failed");
-#if SIFT_CVODE_WORKAROUNDS
-  if (opts.fast_kernels) use_fast_vector_ops(d.y.get());  // before CVodeInit clones it
-#endif
+  d.y = make_vector(ctx, size, opts.fast_kernels);
   d.dky.reset(N_VClone(d.y.get()));
   if (!d.dky) throw std::runtime_error("sim: N_VClone failed");
-  N_VConst(0.0, d.y.get());
+  void* user = static_cast<Callbacks*>(&d);  // what the callbacks cast their data to
   d.mem.reset(CVodeCreate(CV_BDF, ctx));
   if (!d.mem) throw std::runtime_error("sim: CVodeCreate failed");
 #if SUNDIALS_VERSION_MAJOR < 7
-  d.check(CVodeSetErrHandlerFn(d.mem.get(), &Impl::err_cb, &d), "CVodeSetErrHandlerFn");
+  d.check(CVodeSetErrHandlerFn(d.mem.get(), &Callbacks::err_cb, user), "CVodeSetErrHandlerFn");
 #endif
-  d.check(CVodeInit(d.mem.get(), &Impl::rhs_cb, 0.0, d.y.get()), "CVodeInit");
-  d.check(CVodeSetUserData(d.mem.get(), &d), "CVodeSetUserData");
+  d.check(CVodeInit(d.mem.get(), &Callbacks::rhs_cb, 0.0, d.y.get()), "CVodeInit");
+  d.check(CVodeSetUserData(d.mem.get(), user), "CVodeSetUserData");
   d.check(CVodeSStolerances(d.mem.get(), opts.rtol, opts.atol), "CVodeSStolerances");
   d.check(CVodeSetMaxNumSteps(d.mem.get(), opts.max_steps), "CVodeSetMaxNumSteps");
   if (opts.max_step > 0.0) d.check(CVodeSetMaxStep(d.mem.get(), opts.max_step), "CVodeSetMaxStep");
@@ -258,7 +193,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, std::size_t size, const Integra
 #endif
   if (opts.analytic_jacobian) d.check(CVodeSetJacFn(d.mem.get(), &Impl::jac_cb), "CVodeSetJacFn");
   if (opts.roots > 0) {
-    d.check(CVodeRootInit(d.mem.get(), static_cast<int>(opts.roots), &Impl::root_cb),
+    d.check(CVodeRootInit(d.mem.get(), static_cast<int>(opts.roots), &Callbacks::root_cb),
             "CVodeRootInit");
     std::vector<int> dir(opts.roots, -1);  // only falls through zero are events
     d.check(CVodeSetRootDirection(d.mem.get(), dir.data()), "CVodeSetRootDirection");
@@ -291,11 +226,7 @@ StepOutcome CvodeIntegrator::step(double tstop) {
 #if SIFT_CVODE_WORKAROUNDS
   if (d.nordsieck) d.nordsieck->new_step();
 #endif
-  if (d.error) {
-    std::exception_ptr e = d.error;
-    d.error = nullptr;
-    std::rethrow_exception(e);
-  }
+  d.rethrow_pending();
   d.t = t;
   if (flag == CV_ROOT_RETURN) {
     CVodeGetRootInfo(d.mem.get(), d.found.data());

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// A thin RAII adapter over CVODE (BDF, dense direct linear solver, optional analytic Jacobian,
-// root finding). No SUNDIALS type appears here. SUNDIALS headers appear only in this folder
-// (sim/src/cvode/), and integrator.cpp is the only file that calls CVODE. Built with
+// Thin RAII adapters over SUNDIALS behind one interface (OdeIntegrator): CVODE (BDF, dense
+// direct linear solver, optional analytic Jacobian, root finding; CvodeIntegrator, here) and
+// ARKODE's explicit Runge-Kutta ERKStep (ErkIntegrator, erk_integrator.hpp). No SUNDIALS type
+// appears here. SUNDIALS headers appear only in this folder (sim/src/cvode/); integrator.cpp is
+// the only file that calls CVODE, erk_integrator.cpp the only one that calls ARKODE. Built with
 // SIFT_CVODE_WORKAROUNDS (the default), the integrator hands CVODE Sift's own vector
 // operations (vector_ops.hpp), dense LU (dense_lu.hpp) and dense output (dense_output.hpp), for
 // Debian's SUNDIALS is built without optimisation; without it, SUNDIALS' own throughout.
@@ -17,7 +19,7 @@
 
 namespace sift::sim::detail {
 
-/// The problem CVODE integrates. Callbacks may throw: the adapter catches, makes CVODE stop
+/// The problem the integrators solve. Callbacks may throw: the adapter catches, makes CVODE stop
 /// and rethrows from step().
 class OdeSystem {
  public:
@@ -26,6 +28,21 @@ class OdeSystem {
   /// Column-major size × size Jacobian.
   virtual void jacobian(double t, std::span<const double> y, std::span<double> jac) = 0;
   virtual void roots(double t, std::span<const double> y, std::span<double> g) = 0;
+};
+
+/// ARKODE's explicit Butcher tables that ErkIntegrator offers: order of the method (of its
+/// embedded error estimate), stages. Measured on the sweep of `sift bench sim` at rtol 1e-8
+/// (docs/performance.md): ark436_4 takes 2.5 k steps and 12.6 k RHS per simulated second and is
+/// as accurate as BDF; the fifth-order tables take as many steps but twice the RHS (7 stages,
+/// and ARKODE's quintic Hermite dense output adds evaluations), verner_6 and fehlberg_8 more
+/// still. The step is set by accuracy, not stability: h·|λ|max = 4e-4 s · 3252 /s = 1.3, inside
+/// every table's stability region.
+enum class ErkTable {
+  ark436_4,          ///< 4(3), 6 stages, the explicit table of ARK4(3)6L[2]SA (Kennedy-Carpenter)
+  dormand_prince_5,  ///< 5(4), 7 stages
+  cash_karp_5,       ///< 5(4), 6 stages
+  verner_6,          ///< 6(5), 8 stages
+  fehlberg_8         ///< 8(7), 13 stages
 };
 
 struct IntegratorOptions {
@@ -52,29 +69,57 @@ struct IntegratorOptions {
   /// the stability edge, a slowly varying absorber stiffness), Newton converges in one
   /// iteration either way, and each setup is a 14×14 LU: 100 saves 15 % of the run.
   long lsetup_frequency = 100;
+  /// ErkIntegrator only: the Butcher table.
+  ErkTable erk_table = ErkTable::ark436_4;
 };
 
 enum class StepOutcome { step, root, stop, failure };
 
-class CvodeIntegrator {
+/// What simulate() needs of an integrator: one internal step at a time, dense output within the
+/// last step, restarts after events, root finding (falls through zero only).
+class OdeIntegrator {
+ public:
+  virtual ~OdeIntegrator() = default;
+  /// (Re)starts at t0 from y0 (after an event changed the discrete state or the frame).
+  virtual void reset(double t0, std::span<const double> y0) = 0;
+  /// One internal step, not past tstop. On `root` the state is at the root.
+  virtual StepOutcome step(double tstop) = 0;
+  [[nodiscard]] virtual double time() const noexcept = 0;
+  /// Current state (after step()).
+  [[nodiscard]] virtual std::span<const double> state() const noexcept = 0;
+  /// Interpolated k-th derivative of the state at t within the last step.
+  virtual void dense(double t, int k, std::span<double> out) = 0;
+  /// Which event functions crossed zero at the last `root` outcome.
+  [[nodiscard]] virtual std::span<const int> roots_found() const noexcept = 0;
+  /// Counters accumulated over all resets.
+  [[nodiscard]] virtual SolverStats stats() const = 0;
+  /// Size of the last internal step (diagnostics).
+  [[nodiscard]] virtual double last_step() const = 0;
+  [[nodiscard]] virtual Status status() const noexcept = 0;
+  [[nodiscard]] virtual const std::string& message() const noexcept = 0;
+
+ protected:
+  OdeIntegrator() = default;
+  OdeIntegrator(const OdeIntegrator&) = default;
+  OdeIntegrator& operator=(const OdeIntegrator&) = default;
+};
+
+class CvodeIntegrator final : public OdeIntegrator {
  public:
   CvodeIntegrator(OdeSystem& sys, std::size_t size, const IntegratorOptions& opts);
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
-  ~CvodeIntegrator();
+  ~CvodeIntegrator() override;
 
-  /// (Re)starts at t0 from y0 (after an event changed the discrete state or the frame).
-  void reset(double t0, std::span<const double> y0);
-  /// One internal step, not past tstop. On `root` the state is at the root.
-  StepOutcome step(double tstop);
-  [[nodiscard]] double time() const noexcept;
-  /// Current state (after step()).
-  [[nodiscard]] std::span<const double> state() const noexcept;
+  void reset(double t0, std::span<const double> y0) override;
+  StepOutcome step(double tstop) override;
+  [[nodiscard]] double time() const noexcept override;
+  [[nodiscard]] std::span<const double> state() const noexcept override;
   /// Interpolated k-th derivative of the state at t within the last step. k = 0 takes the
   /// Nordsieck path when enabled; every 256th call there is also computed by CVodeGetDky and
   /// compared bit for bit: a mismatch (a SUNDIALS whose internals differ) switches the path
   /// off for good and is counted in dense_fallbacks().
-  void dense(double t, int k, std::span<double> out);
+  void dense(double t, int k, std::span<double> out) override;
   /// How often the Nordsieck dense output disagreed with CVodeGetDky (0 when all is well).
   [[nodiscard]] long dense_fallbacks() const noexcept;
   /// The same, summed over every integrator of the process so far (for tests of code that
@@ -83,15 +128,13 @@ class CvodeIntegrator {
   /// Whether this build has the workarounds for an unoptimised SUNDIALS
   /// (SIFT_CVODE_WORKAROUNDS): Sift's vector ops, dense LU and Nordsieck dense output.
   [[nodiscard]] static bool workarounds_built() noexcept;
-  /// Which event functions crossed zero at the last `root` outcome.
-  [[nodiscard]] std::span<const int> roots_found() const noexcept;
-  /// Counters accumulated over all resets.
-  [[nodiscard]] SolverStats stats() const;
-  /// Size and order of the last internal step (diagnostics).
-  [[nodiscard]] double last_step() const;
+  [[nodiscard]] std::span<const int> roots_found() const noexcept override;
+  [[nodiscard]] SolverStats stats() const override;
+  [[nodiscard]] double last_step() const override;
+  /// BDF order of the last internal step (diagnostics).
   [[nodiscard]] int last_order() const;
-  [[nodiscard]] Status status() const noexcept;
-  [[nodiscard]] const std::string& message() const noexcept;
+  [[nodiscard]] Status status() const noexcept override;
+  [[nodiscard]] const std::string& message() const noexcept override;
 
  private:
   struct Impl;

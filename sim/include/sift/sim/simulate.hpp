@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Time simulation of a network under a Drive with CVODE (BDF, dense direct solver, analytic
-// Jacobian). Clutch stick/slip changes are events located by CVODE's root finding.
+// Jacobian) or ARKODE's explicit Runge-Kutta (ERKStep), chosen per run (Integrator). Clutch
+// stick/slip changes are events located by the integrator's root finding.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,6 +15,21 @@
 
 namespace sift::sim {
 
+/// The time integrator. `automatic` picks by measurement (docs/performance.md): BDF for a
+/// network with clutches (shifts: slipping friction is stiff, and events restart the
+/// integrator often), the explicit Runge-Kutta method otherwise (sweeps and steady states,
+/// non-stiff and lightly damped, where BDF5 is held at its stability limit).
+enum class Integrator {
+  automatic,
+  bdf,  ///< CVODE, variable-order BDF with the analytic (or difference-quotient) Jacobian
+  erk   ///< ARKODE ERKStep, ARK4(3)6L explicit table, cubic Hermite dense output; no Jacobian
+};
+
+/// "auto", "bdf", "erk" ("automatic" also parses); parse_integrator() is its inverse and throws
+/// std::invalid_argument listing the names.
+[[nodiscard]] std::string to_string(Integrator v);
+[[nodiscard]] Integrator parse_integrator(std::string_view name);
+
 struct SolverOptions {
   double t_start = 0.0;         ///< s
   double t_end = 1.0;           ///< s, (t_start, inf)
@@ -22,10 +38,11 @@ struct SolverOptions {
   /// accurate than 1e-7/1e-9 was: the forced steady state at 1e-7 came out 1.7 % low (BDF's
   /// numerical damping of a small ripple on a large static twist); docs/performance.md.
   double rtol = 1e-8;
-  double atol = 1e-10;                 ///< (0, inf), on deflections (rad) and speeds (rad/s)
-  double max_step = 0.0;               ///< s, 0 = no limit
-  long max_steps = 50'000'000;         ///< internal steps in total, [1, inf)
-  bool analytic_jacobian = true;       ///< false: CVODE difference quotients
+  double atol = 1e-10;            ///< (0, inf), on deflections (rad) and speeds (rad/s)
+  double max_step = 0.0;          ///< s, 0 = no limit
+  long max_steps = 50'000'000;    ///< internal steps in total, [1, inf)
+  bool analytic_jacobian = true;  ///< false: CVODE difference quotients (BDF only)
+  Integrator integrator = Integrator::automatic;
   double stick_stabilisation = 200.0;  ///< 1/s, Baumgarte rate pulling a stuck clutch's slip to 0
   InertiaVariant variant = InertiaVariant::consistent;
   /// Called now and then with the fraction of the interval done, [0, 1]. Never from a CVODE
@@ -82,6 +99,7 @@ struct SimResult {
   Status status = Status::success;
   std::string message;  ///< CVODE flag name, time and handler message on failure
   SolverStats stats;
+  Integrator integrator = Integrator::bdf;  ///< the one that ran (never `automatic`)
   [[nodiscard]] bool ok() const noexcept { return status == Status::success; }
   [[nodiscard]] std::size_t rows() const noexcept { return t.size(); }
 };
