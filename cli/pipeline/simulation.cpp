@@ -215,6 +215,14 @@ Simulation simulate_trace(const SimulationArgs& a, const std::string& path, cons
   opts.variant = variant_of(a.powertrain.variant);
   if (a.rtol) opts.rtol = *a.rtol;
   if (a.atol) opts.atol = *a.atol;
+  if (!a.integrator.empty()) {
+    const auto v = parse_name(sim::parse_integrator, a.integrator);
+    if (!v) {
+      throw InputError(
+          fmt::format("--integrator {}: use auto, bdf or erk", io::quoted(a.integrator)));
+    }
+    opts.integrator = *v;
+  }
   try {
     opts.validate();
   } catch (const std::invalid_argument& e) {
@@ -290,7 +298,8 @@ Simulation simulate_trace(const SimulationArgs& a, const std::string& path, cons
                    p.engine.phase == sim::ExcitationPhase::physical ? "physical" : "paper-literal"},
                   {"road_load", a.road},
                   {"solver",
-                   {{"rtol", opts.rtol},
+                   {{"integrator", sim::to_string(r.integrator)},
+                    {"rtol", opts.rtol},
                     {"atol", opts.atol},
                     {"steps", r.stats.steps},
                     {"rhs_evals", r.stats.rhs_evals},

@@ -37,7 +37,8 @@ struct SimulationArgs {
   std::string excitation;             ///< physical | paper-literal; empty: the configuration's
   std::string road = "balance";       ///< balance | eq14 | none
   std::optional<double> rtol, atol;
-  std::string channels;  ///< comma-separated channels to keep; empty: all
+  std::string integrator;  ///< auto | bdf | erk; empty: auto (sim::Integrator)
+  std::string channels;    ///< comma-separated channels to keep; empty: all
 };
 
 /// A simulated trace: the table (time_s first) and the manifest written beside it.

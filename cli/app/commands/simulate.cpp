@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// `sift simulate sweep|shift|sequence|steady`: a CVODE time simulation of the DCT powertrain,
-// written as a trace (CSV, NPY or float32 WAV in physical units) plus a JSON manifest beside it
-// (`<trace>.manifest.json`): the parameters, the channel names and units, the sample rate, the
-// rpm track and the clutch events.
+// `sift simulate sweep|shift|sequence|steady`: a time simulation of the DCT powertrain (CVODE
+// BDF or ARKODE's explicit Runge-Kutta, --integrator), written as a trace (CSV, NPY or float32
+// WAV in physical units) plus a JSON manifest beside it (`<trace>.manifest.json`): the
+// parameters, the channel names and units, the sample rate, the rpm track and the clutch events.
 // The scenario itself is pipeline/simulation.cpp (shared with the Python package).
 #include <fmt/core.h>
 
@@ -98,10 +98,14 @@ void add_scenario(sift::cli::Command* parent, const char* name, const char* help
                   "Road load: balance (holds the mean engine torque, as the paper), eq14 "
                   "(Eq. 14 with the wheel speed) or none")
       ->check(sift::cli::IsMember({"balance", "eq14", "none"}));
-  cmd->add_option("--rtol", a->sim.rtol, "CVODE relative tolerance (default: the library's)")
+  cmd->add_option("--rtol", a->sim.rtol, "Relative tolerance (default: the library's)")
       ->check(sift::cli::PositiveUpTo(0.5));
-  cmd->add_option("--atol", a->sim.atol, "CVODE absolute tolerance (default: the library's)")
+  cmd->add_option("--atol", a->sim.atol, "Absolute tolerance (default: the library's)")
       ->check(sift::cli::PositiveUpTo(1e3));
+  cmd->add_option("--integrator", a->sim.integrator,
+                  "auto (erk without clutch events, bdf with them), bdf (CVODE) or erk (ARKODE "
+                  "explicit Runge-Kutta); default auto")
+      ->check(sift::cli::IsMember({"auto", "bdf", "erk"}));
   cmd->add_option("--channels", a->sim.channels,
                   "Comma-separated channels to write (default all: time_s, theta_/omega_/accel_ "
                   "per DOF, relative ones like theta_J2-theta_J1, twist_, torque_, slip_, rpm)");
@@ -118,8 +122,8 @@ void add_scenario(sift::cli::Command* parent, const char* name, const char* help
 void setup(sift::cli::Command& app, sift::cli::Globals& g) {
   auto* cmd = app.add_subcommand(
       "simulate",
-      "Time simulation of the DCT powertrain (CVODE BDF): engine sweep, single shift, shift "
-      "sequence or steady speed; writes a trace and <trace>.manifest.json");
+      "Time simulation of the DCT powertrain (CVODE BDF or explicit RK): engine sweep, shift, "
+      "shift sequence or steady speed; writes a trace and <trace>.manifest.json");
   cmd->require_subcommand(1);
   add_scenario(cmd, "sweep", "Engine speed ramp in one gear (default 1500 -> 4500 rpm in 30 s)",
                std::make_shared<Args>(), g);
