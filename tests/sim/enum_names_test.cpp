@@ -46,12 +46,15 @@ TEST(SimEnumNames, EveryEnumParsesItsOwnNames) {
                      Status::error_test_failure, Status::convergence_failure, Status::rhs_failure,
                      Status::other_failure},
                     parse_status);
+  expect_round_trip({Integrator::automatic, Integrator::bdf, Integrator::erk}, parse_integrator);
 }
 
 TEST(SimEnumNames, NamesAliasesAndTheMessage) {
   EXPECT_EQ(to_string(ExcitationPhase::paper_literal), "paper_literal");
   EXPECT_EQ(parse_excitation_phase("paper-literal"), ExcitationPhase::paper_literal);  // the CLI's
   EXPECT_EQ(to_string(Status::too_much_work), "too_much_work");
+  EXPECT_EQ(to_string(Integrator::automatic), "auto");  // the CLI's --integrator auto
+  EXPECT_EQ(parse_integrator("automatic"), Integrator::automatic);
   EXPECT_EQ(to_string(static_cast<TuningScheme>(99)), "unknown");
   EXPECT_THAT([] { (void)parse_tuning_scheme("adaptive"); },
               Throws<std::invalid_argument>(

@@ -71,5 +71,62 @@ TEST(IntegratorChoiceTest, ErkAgreesWithBdfOnTheSweep) {
   EXPECT_LT(accel_error(erk, ref, ja), 1e-3);
 }
 
+TEST(IntegratorChoiceTest, SteadyStateAmplitudeEqualsFrfWithEither) {
+  // SimulateTest.SteadyStateAmplitudeEqualsFrf (gear 3, 1800 rpm, order 2 at 60 Hz) with each
+  // integrator named, at the default tolerances: both within the same 0.5 % of the FRF.
+  const dual_clutch::Parameters p;
+  const Network net = dual_clutch::gear_network(p, 3);
+  Drive d;
+  d.torque.mean = 100.0;
+  d.torque.harmonics = {{2.0, 0.1}};
+  d.speed.rpm = 1800.0;
+  d.road_mode = RoadLoadMode::balance;
+  const double freq[] = {60.0};
+  const double expected = std::abs(frf(assemble(net), "J1", {"J2", "J1"}, freq)[0]) * 0.1 * 100.0;
+  const auto amplitude = [&](Integrator i) {
+    const SolverOptions o{.t_end = 6.0, .output_rate = 6000.0, .integrator = i};
+    const SimResult r = simulate(net, d, o);
+    EXPECT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.integrator, i);
+    const Eigen::VectorXd rel = r.theta.col(1).tail(6000) - r.theta.col(0).tail(6000);
+    return std::sqrt(2.0 * (rel.array() - rel.mean()).square().mean());
+  };
+  const double bdf = amplitude(Integrator::bdf);
+  const double erk = amplitude(Integrator::erk);
+  EXPECT_NEAR(bdf, expected, 0.005 * expected);
+  EXPECT_NEAR(erk, expected, 0.005 * expected);
+  EXPECT_NEAR(erk, bdf, 1e-4 * expected);  // the two agree far better than either the FRF
+}
+
+TEST(IntegratorChoiceTest, ShiftGoesToBdfAndErkFindsTheSameEvents) {
+  // A 2 -> 3 shift at a fill pressure whose capacity holds the drive: two events (off-going
+  // clutch releases, on-coming one locks). auto takes BDF (clutches: events and stiff
+  // slipping friction); erk named explicitly locates the same events by its own root finding.
+  dual_clutch::Parameters p;
+  p.clutch.pressure_fill = 3.0e5;
+  const Network net = dual_clutch::shift_network(p, 2, 3, 0.5);
+  const Drive d = dual_clutch::drive(p, 100.0 * 30.0 / std::numbers::pi);
+  const auto run_shift = [&](Integrator i) {
+    const SolverOptions o{.t_end = 3.0, .output_rate = 2000.0, .integrator = i};
+    SimResult r = simulate(net, d, o);
+    EXPECT_TRUE(r.ok()) << r.message;
+    return r;
+  };
+  const SimResult a = run_shift(Integrator::automatic);
+  const SimResult e = run_shift(Integrator::erk);
+  EXPECT_EQ(a.integrator, Integrator::bdf);
+  EXPECT_EQ(e.integrator, Integrator::erk);
+  ASSERT_EQ(a.events.size(), 2U);
+  ASSERT_EQ(e.events.size(), a.events.size());
+  for (std::size_t k = 0; k < a.events.size(); ++k) {
+    EXPECT_EQ(e.events[k].clutch, a.events[k].clutch) << k;
+    EXPECT_EQ(e.events[k].locked, a.events[k].locked) << k;
+    EXPECT_NEAR(e.events[k].time, a.events[k].time, 1e-4) << k;
+  }
+  std::printf("shift: bdf %ld steps %ld rhs, erk %ld steps %ld rhs\n", a.stats.steps,
+              a.stats.rhs_evals, e.stats.steps, e.stats.rhs_evals);
+  EXPECT_LT(twist_error(e, a), 1e-3);
+}
+
 }  // namespace
 }  // namespace sift::sim
