@@ -32,11 +32,11 @@ class OdeSystem {
 
 /// ARKODE's explicit Butcher tables that ErkIntegrator offers: order of the method (of its
 /// embedded error estimate), stages. Measured on the sweep of `sift bench sim` at rtol 1e-8
-/// (docs/performance.md): ark436_4 takes 2.5 k steps and 12.6 k RHS per simulated second and is
+/// (docs/performance.md): ark436_4 takes 2.1-2.5 k steps and 5 RHS per step and is
 /// as accurate as BDF; the fifth-order tables take as many steps but twice the RHS (7 stages,
 /// and ARKODE's quintic Hermite dense output adds evaluations), verner_6 and fehlberg_8 more
-/// still. The step is set by accuracy, not stability: h·|λ|max = 4e-4 s · 3252 /s = 1.3, inside
-/// every table's stability region.
+/// still. The step is set by accuracy, not stability: h·|λ|max ≈ 4.8e-4 s · 3252 /s = 1.6,
+/// inside every table's stability region.
 enum class ErkTable {
   ark436_4,          ///< 4(3), 6 stages, the explicit table of ARK4(3)6L[2]SA (Kennedy-Carpenter)
   dormand_prince_5,  ///< 5(4), 7 stages
