@@ -13,6 +13,7 @@
 #include <span>
 #include <vector>
 
+#include "../../sim/src/cvode/erk_integrator.hpp"
 #include "../../sim/src/cvode/integrator.hpp"
 
 namespace sift::sim::detail {
@@ -147,6 +148,44 @@ TEST(CvodeSolverTest, FastKernelsAgreeWithSundialsOwnOnFixedSizePath) {
 TEST(CvodeSolverTest, FastKernelsAgreeWithSundialsOwnOnGeneralPath) {
   if (!CvodeIntegrator::workarounds_built()) GTEST_SKIP() << kNoWorkarounds;
   expect_agree(20);
+}
+
+/// The chain integrated to t = 0.5 by `integ`.
+std::vector<double> final_state(OdeIntegrator& integ, std::size_t n) {
+  std::vector<double> y0(2 * n, 0.0);
+  y0[n - 1] = 1e-3;
+  integ.reset(0.0, y0);
+  while (integ.step(0.5) == StepOutcome::step) {
+  }
+  EXPECT_NEAR(integ.time(), 0.5, 1e-12);
+  const auto s = integ.state();
+  return {s.begin(), s.end()};
+}
+
+TEST(CvodeSolverTest, EveryErkTableAgreesWithBdf) {
+  // ErkIntegrator (ARKODE's ERKStep, erk_integrator.cpp) on each table it offers, with Sift's
+  // kernels and without, against CVODE at the same tight tolerances.
+  constexpr std::size_t n = 7;
+  Chain sys(n);
+  CvodeIntegrator cv(sys, 2 * n, {.rtol = 1e-10, .atol = 1e-12});
+  const std::vector<double> ref = final_state(cv, n);
+  double scale = 0.0;
+  for (double v : ref) scale = std::max(scale, std::abs(v));
+  ASSERT_GT(scale, 1e-6);
+  for (const ErkTable t : {ErkTable::ark436_4, ErkTable::dormand_prince_5, ErkTable::cash_karp_5,
+                           ErkTable::verner_6, ErkTable::fehlberg_8}) {
+    for (const bool fast : {true, false}) {
+      ErkIntegrator erk(sys, 2 * n,
+                        {.rtol = 1e-10, .atol = 1e-12, .fast_kernels = fast, .erk_table = t});
+      const std::vector<double> y = final_state(erk, n);
+      for (std::size_t i = 0; i < y.size(); ++i) {
+        // Global errors of both over ~50 periods of the top mode at rtol 1e-10: some 1e-6.
+        EXPECT_NEAR(y[i], ref[i], 1e-5 * scale) << static_cast<int>(t) << " " << i;
+      }
+      EXPECT_GT(erk.stats().steps, 0);
+      EXPECT_EQ(erk.stats().jac_evals, 0);
+    }
+  }
 }
 
 }  // namespace
