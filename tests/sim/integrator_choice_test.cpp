@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // sim::Integrator: ARKODE's explicit Runge-Kutta (erk) against CVODE's BDF on the sweep of
-// `sift bench sim` and on a forced steady state, both at the default tolerances and measured
-// against a BDF reference at tolerances 100x tighter; the automatic choice (erk without
-// clutches, bdf with them) and a shift, whose clutch events erk also finds.
+// `sift bench sim`, both at the default tolerances, measured against a BDF reference at
+// tolerances 100x tighter (the forced steady state against the FRF with either:
+// SimulateTest.SteadyStateAmplitudeEqualsFrf); the automatic choice (erk without clutches, bdf
+// with them) and a shift, whose clutch events erk also finds.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -69,33 +70,6 @@ TEST(IntegratorChoiceTest, ErkAgreesWithBdfOnTheSweep) {
       accel_error(erk, ref, ja), bdf.stats.steps, erk.stats.steps);
   EXPECT_LT(twist_error(erk, ref), 1e-4);
   EXPECT_LT(accel_error(erk, ref, ja), 1e-3);
-}
-
-TEST(IntegratorChoiceTest, SteadyStateAmplitudeEqualsFrfWithEither) {
-  // SimulateTest.SteadyStateAmplitudeEqualsFrf (gear 3, 1800 rpm, order 2 at 60 Hz) with each
-  // integrator named, at the default tolerances: both within the same 0.5 % of the FRF.
-  const dual_clutch::Parameters p;
-  const Network net = dual_clutch::gear_network(p, 3);
-  Drive d;
-  d.torque.mean = 100.0;
-  d.torque.harmonics = {{2.0, 0.1}};
-  d.speed.rpm = 1800.0;
-  d.road_mode = RoadLoadMode::balance;
-  const double freq[] = {60.0};
-  const double expected = std::abs(frf(assemble(net), "J1", {"J2", "J1"}, freq)[0]) * 0.1 * 100.0;
-  const auto amplitude = [&](Integrator i) {
-    const SolverOptions o{.t_end = 6.0, .output_rate = 6000.0, .integrator = i};
-    const SimResult r = simulate(net, d, o);
-    EXPECT_TRUE(r.ok()) << r.message;
-    EXPECT_EQ(r.integrator, i);
-    const Eigen::VectorXd rel = r.theta.col(1).tail(6000) - r.theta.col(0).tail(6000);
-    return std::sqrt(2.0 * (rel.array() - rel.mean()).square().mean());
-  };
-  const double bdf = amplitude(Integrator::bdf);
-  const double erk = amplitude(Integrator::erk);
-  EXPECT_NEAR(bdf, expected, 0.005 * expected);
-  EXPECT_NEAR(erk, expected, 0.005 * expected);
-  EXPECT_NEAR(erk, bdf, 1e-4 * expected);  // the two agree far better than either the FRF
 }
 
 TEST(IntegratorChoiceTest, ShiftGoesToBdfAndErkFindsTheSameEvents) {

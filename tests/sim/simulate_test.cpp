@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// Time simulation: energy conservation, CVODE against an independent RK4, steady-state
-// amplitude against the FRF, a 2 -> 3 shift, the sweep's output layout and contract checks.
+// Time simulation: energy conservation, the default integrator against an independent RK4,
+// steady-state amplitude against the FRF (BDF and explicit RK), a 2 -> 3 shift, the sweep's output
+// layout and contract checks.
 #include "sift/sim/simulate.hpp"
 
 #include <gmock/gmock.h>
@@ -41,20 +42,24 @@ TEST(SimulateTest, UndampedEnergyIsConserved) {
   State s;
   s.theta = Eigen::Vector3d(0.0, 0.01, -0.004);
   s.omega = Eigen::Vector3d(30.0, 25.0, 5.0);
-  SolverOptions o{.t_end = 0.5, .output_rate = 2000.0, .rtol = 1e-10, .atol = 1e-12};
-  const SimResult r = simulate(net, free_drive("A"), o, s);
-  ASSERT_TRUE(r.ok()) << r.message;
-  const auto energy = [&](Eigen::Index k) {
-    const Eigen::VectorXd th = r.theta.row(k).transpose();
-    const Eigen::VectorXd w = r.omega.row(k).transpose();
-    return 0.5 * w.dot(lin.M * w) + 0.5 * th.dot(lin.K * th);
-  };
-  const double e0 = energy(0);
-  double worst = 0.0;
-  for (Eigen::Index k = 0; k < r.theta.rows(); ++k)
-    worst = std::max(worst, std::abs(energy(k) - e0));
-  EXPECT_LT(worst / e0, 1e-6);  // BDF's numerical dissipation at rtol = 1e-10
-  EXPECT_GT(e0, 1.0);
+  for (const Integrator i : {Integrator::bdf, Integrator::erk}) {
+    SolverOptions o{
+        .t_end = 0.5, .output_rate = 2000.0, .rtol = 1e-10, .atol = 1e-12, .integrator = i};
+    const SimResult r = simulate(net, free_drive("A"), o, s);
+    ASSERT_TRUE(r.ok()) << r.message;
+    const auto energy = [&](Eigen::Index k) {
+      const Eigen::VectorXd th = r.theta.row(k).transpose();
+      const Eigen::VectorXd w = r.omega.row(k).transpose();
+      return 0.5 * w.dot(lin.M * w) + 0.5 * th.dot(lin.K * th);
+    };
+    const double e0 = energy(0);
+    double worst = 0.0;
+    for (Eigen::Index k = 0; k < r.theta.rows(); ++k)
+      worst = std::max(worst, std::abs(energy(k) - e0));
+    // The methods' numerical dissipation at rtol = 1e-10 (and the dense output's error).
+    EXPECT_LT(worst / e0, 1e-6) << to_string(i);
+    EXPECT_GT(e0, 1.0);
+  }
 }
 
 /// Independent reference: fixed-step classical RK4 on M θ̈ + C θ̇ + K θ = 0.
@@ -78,26 +83,30 @@ Eigen::VectorXd rk4(const LinearModel& m, Eigen::VectorXd th, Eigen::VectorXd w,
   return out;
 }
 
-TEST(SimulateTest, CvodeAgreesWithFixedStepRk4) {
+TEST(SimulateTest, CvodeAndErkAgreeWithFixedStepRk4) {
   const Network net = three_mass(3.0);
   const LinearModel lin = assemble(net);
   State s;
   s.theta = Eigen::Vector3d(0.0, 0.02, 0.0);
   s.omega = Eigen::Vector3d(10.0, 10.0, 4.0);
-  SolverOptions o{.t_end = 0.2, .output_rate = 1000.0, .rtol = 1e-10, .atol = 1e-12};
-  const SimResult r = simulate(net, free_drive("A"), o, s);
-  ASSERT_TRUE(r.ok()) << r.message;
   const Eigen::VectorXd ref = rk4(lin, s.theta, s.omega, 0.2, 40000);
-  const Eigen::Index last = r.theta.rows() - 1;
-  for (Eigen::Index d = 0; d < 3; ++d) {
-    EXPECT_NEAR(r.theta(last, d), ref(d), 1e-7) << d;
-    EXPECT_NEAR(r.omega(last, d), ref(3 + d), 1e-5) << d;
+  for (const Integrator i : {Integrator::bdf, Integrator::erk}) {
+    SolverOptions o{
+        .t_end = 0.2, .output_rate = 1000.0, .rtol = 1e-10, .atol = 1e-12, .integrator = i};
+    const SimResult r = simulate(net, free_drive("A"), o, s);
+    ASSERT_TRUE(r.ok()) << r.message;
+    const Eigen::Index last = r.theta.rows() - 1;
+    for (Eigen::Index d = 0; d < 3; ++d) {
+      EXPECT_NEAR(r.theta(last, d), ref(d), 1e-7) << to_string(i) << " " << d;
+      EXPECT_NEAR(r.omega(last, d), ref(3 + d), 1e-5) << to_string(i) << " " << d;
+    }
   }
 }
 
 TEST(SimulateTest, SteadyStateAmplitudeEqualsFrf) {
   // DCT gear 3 at a prescribed 1800 rpm: one harmonic (order 2, 60 Hz). After the transient
-  // has decayed, the amplitude of θ2 − θ1 equals |FRF| · amplitude · T_E0.
+  // has decayed, the amplitude of θ2 − θ1 equals |FRF| · amplitude · T_E0, with either
+  // integrator (auto takes erk here: no clutch).
   const dual_clutch::Parameters p;
   const Network net = dual_clutch::gear_network(p, 3);
   Drive d;
@@ -105,24 +114,34 @@ TEST(SimulateTest, SteadyStateAmplitudeEqualsFrf) {
   d.torque.harmonics = {{2.0, 0.1}};
   d.speed.rpm = 1800.0;
   d.road_mode = RoadLoadMode::balance;
-  // At the default tolerances (rtol 1e-7 used to give 1.7 % too little: docs/performance.md).
-  SolverOptions o{.t_end = 6.0, .output_rate = 6000.0};
-  const SimResult r = simulate(net, d, o);
-  ASSERT_TRUE(r.ok()) << r.message;
   const double f = 2.0 * 1800.0 / 60.0;
   const double freq[] = {f};
   const auto h = frf(assemble(net), "J1", {"J2", "J1"}, freq);
   const double expected = std::abs(h[0]) * 0.1 * 100.0;
-  // Amplitude over the last second (whole periods): sqrt(2)·RMS about the mean.
-  const auto rows = r.theta.rows();
-  const Eigen::Index n = 6000;
-  const Eigen::VectorXd rel = r.theta.col(1).tail(n) - r.theta.col(0).tail(n);
-  const double mean = rel.mean();
-  const double amp = std::sqrt(2.0 * (rel.array() - mean).square().mean());
-  EXPECT_NEAR(amp, expected, 0.005 * expected);
-  EXPECT_GT(rows, n);
-  // The static twist of K1 carries the mean torque (J1 leads J2).
-  EXPECT_NEAR(mean, -100.0 / p.K1, 1e-3 * 100.0 / p.K1);
+  double amp_bdf = 0.0;
+  for (const Integrator i : {Integrator::bdf, Integrator::erk}) {
+    // At the default tolerances (rtol 1e-7 used to give 1.7 % too little with BDF:
+    // docs/performance.md).
+    const SolverOptions o{.t_end = 6.0, .output_rate = 6000.0, .integrator = i};
+    const SimResult r = simulate(net, d, o);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.integrator, i);
+    // Amplitude over the last second (whole periods): sqrt(2)·RMS about the mean.
+    const auto rows = r.theta.rows();
+    const Eigen::Index n = 6000;
+    const Eigen::VectorXd rel = r.theta.col(1).tail(n) - r.theta.col(0).tail(n);
+    const double mean = rel.mean();
+    const double amp = std::sqrt(2.0 * (rel.array() - mean).square().mean());
+    EXPECT_NEAR(amp, expected, 0.005 * expected) << to_string(i);
+    EXPECT_GT(rows, n);
+    // The static twist of K1 carries the mean torque (J1 leads J2).
+    EXPECT_NEAR(mean, -100.0 / p.K1, 1e-3 * 100.0 / p.K1) << to_string(i);
+    if (i == Integrator::bdf) amp_bdf = amp;
+    // The two agree far better than either matches the FRF's 0.5 %.
+    if (i == Integrator::erk) {
+      EXPECT_NEAR(amp, amp_bdf, 1e-4 * expected);
+    }
+  }
 }
 
 TEST(SimulateTest, SweepOutputsOnAnExactGrid) {

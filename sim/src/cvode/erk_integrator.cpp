@@ -8,14 +8,11 @@
 #include <arkode/arkode_butcher_erk.h>
 #include <arkode/arkode_erkstep.h>
 
-#include <algorithm>
 #include <cstdlib>
-#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "../check.hpp"
 #include "sundials_support.hpp"
 
 namespace sift::sim::detail {
@@ -69,27 +66,18 @@ ARKODE_ERKTableID table_id(ErkTable t) {
 
 }  // namespace
 
-struct ErkIntegrator::Impl : Callbacks {
-  IntegratorOptions opts;
-  ContextPtr ctx;
-  VectorPtr y, dky;
+struct ErkIntegrator::Impl final : AdapterCore {
   std::unique_ptr<void, ErkDeleter> mem;
-  Status status = Status::success;
-  std::vector<int> found;
-  SolverStats past;  // counters of earlier runs (ERKStepReInit resets ARKODE's own)
-  double t = 0.0;
-  double tstop = std::numeric_limits<double>::quiet_NaN();  // the stop time ARKODE holds
-  bool initialised = false;
 
   Impl(OdeSystem& s, std::size_t size, const IntegratorOptions& o)
-      : Callbacks(s, size, o.roots), opts(o) {}
+      : AdapterCore(s, size, o.roots, o.fast_kernels) {}
 
   void check(int flag, const char* what) const {
     if (flag < 0)
       throw std::runtime_error(std::string("sim: ") + what + " failed: " + flag_name(flag));
   }
 
-  [[nodiscard]] SolverStats current() const {
+  [[nodiscard]] SolverStats current() const override {
     SolverStats s;
     long v = 0;
     void* m = mem.get();
@@ -101,28 +89,15 @@ struct ErkIntegrator::Impl : Callbacks {
   }
 };
 
-namespace {
-void add(SolverStats& to, const SolverStats& s) {
-  to.steps += s.steps;
-  to.rhs_evals += s.rhs_evals;
-  to.error_test_fails += s.error_test_fails;
-  to.root_evals += s.root_evals;
-}
-}  // namespace
-
 ErkIntegrator::ErkIntegrator(OdeSystem& sys, std::size_t size, const IntegratorOptions& opts)
-    : impl_(std::make_unique<Impl>(sys, size, opts)) {
-  auto& d = *impl_;
-  d.ctx = make_context(d);
-  d.y = make_vector(d.ctx.get(), size, opts.fast_kernels);
-  d.dky.reset(N_VClone(d.y.get()));
-  if (!d.dky) throw std::runtime_error("sim: N_VClone failed");
-  void* user = static_cast<Callbacks*>(&d);
-  d.mem.reset(ERKStepCreate(&Callbacks::rhs_cb, 0.0, d.y.get(), d.ctx.get()));
+    : SundialsIntegrator(std::make_unique<Impl>(sys, size, opts)) {
+  auto& d = impl();
+  void* user = d.user_data();  // what the callbacks cast their data to
+  d.mem.reset(ERKStepCreate(&AdapterCore::rhs_cb, 0.0, d.y.get(), d.ctx.get()));
   if (!d.mem) throw std::runtime_error("sim: ERKStepCreate failed");
   void* m = d.mem.get();
 #if SUNDIALS_VERSION_MAJOR < 7
-  d.check(ERKStepSetErrHandlerFn(m, &Callbacks::err_cb, user), "ERKStepSetErrHandlerFn");
+  d.check(ERKStepSetErrHandlerFn(m, &AdapterCore::err_cb, user), "ERKStepSetErrHandlerFn");
 #endif
   d.check(ERKStepSetUserData(m, user), "ERKStepSetUserData");
   d.check(ERKStepSetTableNum(m, table_id(opts.erk_table)), "ERKStepSetTableNum");
@@ -130,82 +105,52 @@ ErkIntegrator::ErkIntegrator(OdeSystem& sys, std::size_t size, const IntegratorO
   d.check(ERKStepSetMaxNumSteps(m, opts.max_steps), "ERKStepSetMaxNumSteps");
   if (opts.max_step > 0.0) d.check(ERKStepSetMaxStep(m, opts.max_step), "ERKStepSetMaxStep");
   if (opts.roots > 0) {
-    d.check(ERKStepRootInit(m, static_cast<int>(opts.roots), &Callbacks::root_cb),
+    d.check(ERKStepRootInit(m, static_cast<int>(opts.roots), &AdapterCore::root_cb),
             "ERKStepRootInit");
     std::vector<int> dir(opts.roots, -1);  // only falls through zero are events
     d.check(ERKStepSetRootDirection(m, dir.data()), "ERKStepSetRootDirection");
     d.check(ERKStepSetNoInactiveRootWarn(m), "ERKStepSetNoInactiveRootWarn");
-    d.found.assign(opts.roots, 0);
   }
 }
 
 ErkIntegrator::~ErkIntegrator() = default;
 
+ErkIntegrator::Impl& ErkIntegrator::impl() const noexcept { return static_cast<Impl&>(*core_); }
+
 void ErkIntegrator::reset(double t0, std::span<const double> y0) {
-  auto& d = *impl_;
-  if (y0.size() != d.n) throw std::invalid_argument("sim: state size mismatch");
-  std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(d.y.get()));
-  if (d.initialised) add(d.past, d.current());
-  d.check(ERKStepReInit(d.mem.get(), &Callbacks::rhs_cb, t0, d.y.get()), "ERKStepReInit");
-  d.tstop = std::numeric_limits<double>::quiet_NaN();  // set it again after a restart
-  d.t = t0;
-  d.initialised = true;
+  auto& d = impl();
+  d.load(y0);
+  d.check(ERKStepReInit(d.mem.get(), &AdapterCore::rhs_cb, t0, d.y.get()), "ERKStepReInit");
+  d.restarted(t0);
 }
 
 StepOutcome ErkIntegrator::step(double tstop) {
-  auto& d = *impl_;
+  auto& d = impl();
   if (tstop != d.tstop) {  // ARKODE keeps it until it is reached or reset
     d.check(ERKStepSetStopTime(d.mem.get(), tstop), "ERKStepSetStopTime");
     d.tstop = tstop;
   }
   sunrealtype t = d.t;
   const int flag = ERKStepEvolve(d.mem.get(), tstop, d.y.get(), &t, ARK_ONE_STEP);
-  d.rethrow_pending();
-  d.t = t;
-  if (flag == ARK_ROOT_RETURN) {
-    ERKStepGetRootInfo(d.mem.get(), d.found.data());
-    return StepOutcome::root;
-  }
-  if (flag == ARK_TSTOP_RETURN) {
-    d.tstop = std::numeric_limits<double>::quiet_NaN();  // ARKODE has cleared it
-    return StepOutcome::stop;
-  }
-  if (flag >= 0) return StepOutcome::step;
-  d.status = status_of(flag);
-  d.message = flag_name(flag) + " at t = " + format_value(t) +
-              (d.message.empty() ? "" : " (" + d.message + ")");
-  return StepOutcome::failure;
-}
-
-double ErkIntegrator::time() const noexcept { return impl_->t; }
-
-std::span<const double> ErkIntegrator::state() const noexcept {
-  return {N_VGetArrayPointer(impl_->y.get()), impl_->n};
+  const StepOutcome o = d.stepped(t, flag == ARK_ROOT_RETURN    ? StepOutcome::root
+                                     : flag == ARK_TSTOP_RETURN ? StepOutcome::stop
+                                     : flag >= 0                ? StepOutcome::step
+                                                                : StepOutcome::failure);
+  if (o == StepOutcome::root) ERKStepGetRootInfo(d.mem.get(), d.found.data());
+  if (o == StepOutcome::failure) d.failed(status_of(flag), flag_name(flag));
+  return o;
 }
 
 void ErkIntegrator::dense(double t, int k, std::span<double> out) {
-  auto& d = *impl_;
+  auto& d = impl();
   d.check(ERKStepGetDky(d.mem.get(), t, k, d.dky.get()), "ERKStepGetDky");
-  const double* p = N_VGetArrayPointer(d.dky.get());
-  std::copy(p, p + d.n, out.begin());
-}
-
-std::span<const int> ErkIntegrator::roots_found() const noexcept { return impl_->found; }
-
-SolverStats ErkIntegrator::stats() const {
-  SolverStats s = impl_->past;
-  if (impl_->initialised) add(s, impl_->current());
-  return s;
+  d.copy_dky(out);
 }
 
 double ErkIntegrator::last_step() const {
   sunrealtype h = 0.0;
-  ERKStepGetLastStep(impl_->mem.get(), &h);
+  ERKStepGetLastStep(impl().mem.get(), &h);
   return h;
 }
-
-Status ErkIntegrator::status() const noexcept { return impl_->status; }
-
-const std::string& ErkIntegrator::message() const noexcept { return impl_->message; }
 
 }  // namespace sift::sim::detail

@@ -14,7 +14,6 @@
 #include <cstddef>
 #include <memory>
 #include <span>
-#include <string>
 
 #include "integrator.hpp"
 
@@ -22,7 +21,7 @@ namespace sift::sim::detail {
 
 /// Uses opts.rtol, atol, max_step, max_steps, roots, fast_kernels and erk_table; the Jacobian
 /// and linear-solver options are CVODE's and ignored here.
-class ErkIntegrator final : public OdeIntegrator {
+class ErkIntegrator final : public SundialsIntegrator {
  public:
   ErkIntegrator(OdeSystem& sys, std::size_t size, const IntegratorOptions& opts);
   ErkIntegrator(const ErkIntegrator&) = delete;
@@ -31,19 +30,13 @@ class ErkIntegrator final : public OdeIntegrator {
 
   void reset(double t0, std::span<const double> y0) override;
   StepOutcome step(double tstop) override;
-  [[nodiscard]] double time() const noexcept override;
-  [[nodiscard]] std::span<const double> state() const noexcept override;
   /// ERKStepGetDky: ARKODE's Hermite interpolant over the last step.
   void dense(double t, int k, std::span<double> out) override;
-  [[nodiscard]] std::span<const int> roots_found() const noexcept override;
-  [[nodiscard]] SolverStats stats() const override;
   [[nodiscard]] double last_step() const override;
-  [[nodiscard]] Status status() const noexcept override;
-  [[nodiscard]] const std::string& message() const noexcept override;
 
  private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;
+  [[nodiscard]] Impl& impl() const noexcept;
 };
 
 }  // namespace sift::sim::detail

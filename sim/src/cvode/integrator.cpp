@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
-#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -74,25 +73,17 @@ Status status_of(int flag) {
 
 }  // namespace
 
-struct CvodeIntegrator::Impl : Callbacks {
+struct CvodeIntegrator::Impl final : AdapterCore {
   IntegratorOptions opts;
-  ContextPtr ctx;
-  VectorPtr y, dky;
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A;
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> LS;
   std::unique_ptr<void, CvodeDeleter> mem;
-  Status status = Status::success;
-  std::vector<int> found;
 #if SIFT_CVODE_WORKAROUNDS
   std::optional<NordsieckOutput> nordsieck;  // dense output y(t) from CVODE's Nordsieck array
 #endif
-  SolverStats past;  // counters of earlier runs (CVodeReInit resets CVODE's own)
-  double t = 0.0;
-  double tstop = std::numeric_limits<double>::quiet_NaN();  // the stop time CVODE holds
-  bool initialised = false;
 
   Impl(OdeSystem& s, std::size_t size, const IntegratorOptions& o)
-      : Callbacks(s, size, o.roots), opts(o) {}
+      : AdapterCore(s, size, o.roots, o.fast_kernels), opts(o) {}
 
   void check(int flag, const char* what) const {
     if (flag < 0)
@@ -118,7 +109,7 @@ struct CvodeIntegrator::Impl : Callbacks {
 
   static int jac_cb(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* data,
                     N_Vector /*t1*/, N_Vector /*t2*/, N_Vector /*t3*/) {
-    auto* self = static_cast<Impl*>(static_cast<Callbacks*>(data));
+    auto* self = static_cast<Impl*>(static_cast<AdapterCore*>(data));
     try {
       self->sys.jacobian(t, self->view(y), {SUNDenseMatrix_Data(J), self->n * self->n});
       return 0;
@@ -127,18 +118,7 @@ struct CvodeIntegrator::Impl : Callbacks {
       return -1;
     }
   }
-  void accumulate() {
-    if (!initialised) return;
-    const SolverStats s = current();
-    past.steps += s.steps;
-    past.rhs_evals += s.rhs_evals;
-    past.jac_evals += s.jac_evals;
-    past.error_test_fails += s.error_test_fails;
-    past.nonlinear_iters += s.nonlinear_iters;
-    past.root_evals += s.root_evals;
-  }
-
-  [[nodiscard]] SolverStats current() const {
+  [[nodiscard]] SolverStats current() const override {
     SolverStats s;
     long v = 0;
     void* m = mem.get();
@@ -154,21 +134,17 @@ struct CvodeIntegrator::Impl : Callbacks {
 };
 
 CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, std::size_t size, const IntegratorOptions& opts)
-    : impl_(std::make_unique<Impl>(sys, size, opts)) {
-  auto& d = *impl_;
-  d.ctx = make_context(d);
+    : SundialsIntegrator(std::make_unique<Impl>(sys, size, opts)) {
+  auto& d = impl();
   SUNContext ctx = d.ctx.get();
   const auto n = static_cast<sunindextype>(size);
-  d.y = make_vector(ctx, size, opts.fast_kernels);
-  d.dky.reset(N_VClone(d.y.get()));
-  if (!d.dky) throw std::runtime_error("sim: N_VClone failed");
-  void* user = static_cast<Callbacks*>(&d);  // what the callbacks cast their data to
+  void* user = d.user_data();  // what the callbacks cast their data to
   d.mem.reset(CVodeCreate(CV_BDF, ctx));
   if (!d.mem) throw std::runtime_error("sim: CVodeCreate failed");
 #if SUNDIALS_VERSION_MAJOR < 7
-  d.check(CVodeSetErrHandlerFn(d.mem.get(), &Callbacks::err_cb, user), "CVodeSetErrHandlerFn");
+  d.check(CVodeSetErrHandlerFn(d.mem.get(), &AdapterCore::err_cb, user), "CVodeSetErrHandlerFn");
 #endif
-  d.check(CVodeInit(d.mem.get(), &Callbacks::rhs_cb, 0.0, d.y.get()), "CVodeInit");
+  d.check(CVodeInit(d.mem.get(), &AdapterCore::rhs_cb, 0.0, d.y.get()), "CVodeInit");
   d.check(CVodeSetUserData(d.mem.get(), user), "CVodeSetUserData");
   d.check(CVodeSStolerances(d.mem.get(), opts.rtol, opts.atol), "CVodeSStolerances");
   d.check(CVodeSetMaxNumSteps(d.mem.get(), opts.max_steps), "CVodeSetMaxNumSteps");
@@ -193,30 +169,27 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& sys, std::size_t size, const Integra
 #endif
   if (opts.analytic_jacobian) d.check(CVodeSetJacFn(d.mem.get(), &Impl::jac_cb), "CVodeSetJacFn");
   if (opts.roots > 0) {
-    d.check(CVodeRootInit(d.mem.get(), static_cast<int>(opts.roots), &Callbacks::root_cb),
+    d.check(CVodeRootInit(d.mem.get(), static_cast<int>(opts.roots), &AdapterCore::root_cb),
             "CVodeRootInit");
     std::vector<int> dir(opts.roots, -1);  // only falls through zero are events
     d.check(CVodeSetRootDirection(d.mem.get(), dir.data()), "CVodeSetRootDirection");
     d.check(CVodeSetNoInactiveRootWarn(d.mem.get()), "CVodeSetNoInactiveRootWarn");
-    d.found.assign(opts.roots, 0);
   }
 }
 
 CvodeIntegrator::~CvodeIntegrator() = default;
 
+CvodeIntegrator::Impl& CvodeIntegrator::impl() const noexcept { return static_cast<Impl&>(*core_); }
+
 void CvodeIntegrator::reset(double t0, std::span<const double> y0) {
-  auto& d = *impl_;
-  if (y0.size() != d.n) throw std::invalid_argument("sim: state size mismatch");
-  std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(d.y.get()));
-  d.accumulate();
+  auto& d = impl();
+  d.load(y0);
   d.check(CVodeReInit(d.mem.get(), t0, d.y.get()), "CVodeReInit");
-  d.tstop = std::numeric_limits<double>::quiet_NaN();  // set it again after a restart
-  d.t = t0;
-  d.initialised = true;
+  d.restarted(t0);
 }
 
 StepOutcome CvodeIntegrator::step(double tstop) {
-  auto& d = *impl_;
+  auto& d = impl();
   if (tstop != d.tstop) {  // CVODE keeps it until it is reached or reset
     d.check(CVodeSetStopTime(d.mem.get(), tstop), "CVodeSetStopTime");
     d.tstop = tstop;
@@ -226,31 +199,17 @@ StepOutcome CvodeIntegrator::step(double tstop) {
 #if SIFT_CVODE_WORKAROUNDS
   if (d.nordsieck) d.nordsieck->new_step();
 #endif
-  d.rethrow_pending();
-  d.t = t;
-  if (flag == CV_ROOT_RETURN) {
-    CVodeGetRootInfo(d.mem.get(), d.found.data());
-    return StepOutcome::root;
-  }
-  if (flag == CV_TSTOP_RETURN) {
-    d.tstop = std::numeric_limits<double>::quiet_NaN();  // CVODE has cleared it
-    return StepOutcome::stop;
-  }
-  if (flag >= 0) return StepOutcome::step;
-  d.status = status_of(flag);
-  d.message = flag_name(flag) + " at t = " + format_value(t) +
-              (d.message.empty() ? "" : " (" + d.message + ")");
-  return StepOutcome::failure;
-}
-
-double CvodeIntegrator::time() const noexcept { return impl_->t; }
-
-std::span<const double> CvodeIntegrator::state() const noexcept {
-  return {N_VGetArrayPointer(impl_->y.get()), impl_->n};
+  const StepOutcome o = d.stepped(t, flag == CV_ROOT_RETURN    ? StepOutcome::root
+                                     : flag == CV_TSTOP_RETURN ? StepOutcome::stop
+                                     : flag >= 0               ? StepOutcome::step
+                                                               : StepOutcome::failure);
+  if (o == StepOutcome::root) CVodeGetRootInfo(d.mem.get(), d.found.data());
+  if (o == StepOutcome::failure) d.failed(status_of(flag), flag_name(flag));
+  return o;
 }
 
 void CvodeIntegrator::dense(double t, int k, std::span<double> out) {
-  auto& d = *impl_;
+  auto& d = impl();
 #if SIFT_CVODE_WORKAROUNDS
   if (k == 0 && d.nordsieck) {
     Impl::Dky source(d);
@@ -259,13 +218,12 @@ void CvodeIntegrator::dense(double t, int k, std::span<double> out) {
   }
 #endif
   d.get_dky(t, k);
-  const double* p = N_VGetArrayPointer(d.dky.get());
-  std::copy(p, p + d.n, out.begin());
+  d.copy_dky(out);
 }
 
 long CvodeIntegrator::dense_fallbacks() const noexcept {
 #if SIFT_CVODE_WORKAROUNDS
-  return impl_->nordsieck ? impl_->nordsieck->fallbacks() : 0;
+  return impl().nordsieck ? impl().nordsieck->fallbacks() : 0;
 #else
   return 0;
 #endif
@@ -281,36 +239,16 @@ long CvodeIntegrator::total_dense_fallbacks() noexcept {
 
 bool CvodeIntegrator::workarounds_built() noexcept { return SIFT_CVODE_WORKAROUNDS != 0; }
 
-std::span<const int> CvodeIntegrator::roots_found() const noexcept { return impl_->found; }
-
-SolverStats CvodeIntegrator::stats() const {
-  SolverStats s = impl_->past;
-  if (impl_->initialised) {
-    const SolverStats c = impl_->current();
-    s.steps += c.steps;
-    s.rhs_evals += c.rhs_evals;
-    s.jac_evals += c.jac_evals;
-    s.error_test_fails += c.error_test_fails;
-    s.nonlinear_iters += c.nonlinear_iters;
-    s.root_evals += c.root_evals;
-  }
-  return s;
-}
-
 double CvodeIntegrator::last_step() const {
   sunrealtype h = 0.0;
-  CVodeGetLastStep(impl_->mem.get(), &h);
+  CVodeGetLastStep(impl().mem.get(), &h);
   return h;
 }
 
 int CvodeIntegrator::last_order() const {
   int q = 0;
-  CVodeGetLastOrder(impl_->mem.get(), &q);
+  CVodeGetLastOrder(impl().mem.get(), &q);
   return q;
 }
-
-Status CvodeIntegrator::status() const noexcept { return impl_->status; }
-
-const std::string& CvodeIntegrator::message() const noexcept { return impl_->message; }
 
 }  // namespace sift::sim::detail

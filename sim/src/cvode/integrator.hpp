@@ -104,7 +104,29 @@ class OdeIntegrator {
   OdeIntegrator& operator=(const OdeIntegrator&) = default;
 };
 
-class CvodeIntegrator final : public OdeIntegrator {
+struct AdapterCore;  // sundials_support.hpp
+
+/// What the two SUNDIALS adapters have in common (state, counters, callbacks: AdapterCore);
+/// the integrator-specific parts are CvodeIntegrator's and ErkIntegrator's.
+class SundialsIntegrator : public OdeIntegrator {
+ public:
+  SundialsIntegrator(const SundialsIntegrator&) = delete;
+  SundialsIntegrator& operator=(const SundialsIntegrator&) = delete;
+  ~SundialsIntegrator() override;
+
+  [[nodiscard]] double time() const noexcept final;
+  [[nodiscard]] std::span<const double> state() const noexcept final;
+  [[nodiscard]] std::span<const int> roots_found() const noexcept final;
+  [[nodiscard]] SolverStats stats() const final;
+  [[nodiscard]] Status status() const noexcept final;
+  [[nodiscard]] const std::string& message() const noexcept final;
+
+ protected:
+  explicit SundialsIntegrator(std::unique_ptr<AdapterCore> core);
+  std::unique_ptr<AdapterCore> core_;  // NOLINT(*-non-private-member-variables-in-classes)
+};
+
+class CvodeIntegrator final : public SundialsIntegrator {
  public:
   CvodeIntegrator(OdeSystem& sys, std::size_t size, const IntegratorOptions& opts);
   CvodeIntegrator(const CvodeIntegrator&) = delete;
@@ -113,8 +135,6 @@ class CvodeIntegrator final : public OdeIntegrator {
 
   void reset(double t0, std::span<const double> y0) override;
   StepOutcome step(double tstop) override;
-  [[nodiscard]] double time() const noexcept override;
-  [[nodiscard]] std::span<const double> state() const noexcept override;
   /// Interpolated k-th derivative of the state at t within the last step. k = 0 takes the
   /// Nordsieck path when enabled; every 256th call there is also computed by CVodeGetDky and
   /// compared bit for bit: a mismatch (a SUNDIALS whose internals differ) switches the path
@@ -128,17 +148,13 @@ class CvodeIntegrator final : public OdeIntegrator {
   /// Whether this build has the workarounds for an unoptimised SUNDIALS
   /// (SIFT_CVODE_WORKAROUNDS): Sift's vector ops, dense LU and Nordsieck dense output.
   [[nodiscard]] static bool workarounds_built() noexcept;
-  [[nodiscard]] std::span<const int> roots_found() const noexcept override;
-  [[nodiscard]] SolverStats stats() const override;
   [[nodiscard]] double last_step() const override;
   /// BDF order of the last internal step (diagnostics).
   [[nodiscard]] int last_order() const;
-  [[nodiscard]] Status status() const noexcept override;
-  [[nodiscard]] const std::string& message() const noexcept override;
 
  private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;
+  [[nodiscard]] Impl& impl() const noexcept;
 };
 
 }  // namespace sift::sim::detail
