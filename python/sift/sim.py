@@ -16,7 +16,9 @@ statistics, parameters). Options common to every scenario:
     variant     inertia variant, "consistent" (default) or "paper"
     excitation  "physical" or "paper-literal" (default: the configuration's)
     road        "balance" (default), "eq14" or "none"
-    rtol, atol  CVODE tolerances
+    rtol, atol  solver tolerances
+    integrator  "auto" (default: explicit Runge-Kutta without clutches, BDF with them), "bdf"
+                (CVODE) or "erk" (ARKODE); the manifest's solver.integrator says which ran
     channels    comma-separated channels to keep (default all)
     absorber_node, absorber_scheme, absorber_order, absorber_frequency: a tuned absorber
 

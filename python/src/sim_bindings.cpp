@@ -65,6 +65,7 @@ const Setters<SimulationArgs>& simulation_setters() {
     m["road"] = field(&SimulationArgs::road);
     m["rtol"] = [](SimulationArgs& a, const py::handle& v) { a.rtol = py::cast<double>(v); };
     m["atol"] = [](SimulationArgs& a, const py::handle& v) { a.atol = py::cast<double>(v); };
+    m["integrator"] = field(&SimulationArgs::integrator);
     m["channels"] = field(&SimulationArgs::channels);
     return m;
   }();

@@ -31,6 +31,12 @@ def test_steady_runs_at_its_speed():
     np.testing.assert_allclose(columns["rpm"], 1800.0, rtol=1e-9)
 
 
+def test_integrator_is_chosen_and_recorded():
+    _, auto = sim.steady(gear=2, rpm=1800, duration=0.2, fs=1000)
+    _, bdf = sim.steady(gear=2, rpm=1800, duration=0.2, fs=1000, integrator="bdf")
+    assert auto["solver"]["integrator"] == "erk" and bdf["solver"]["integrator"] == "bdf"
+
+
 def test_shift_changes_gear():
     columns, manifest = sim.shift(2, 3, shift_at=0.2, duration=1.6, fs=1000)  # the shift takes 1.1 s
     assert manifest["shifts"][0]["from"] == 2 and manifest["shifts"][0]["to"] == 3

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -131,6 +132,7 @@ TEST(SiftSimulate, ShiftWritesAnExactGridAndAManifest) {
   }
   EXPECT_TRUE(odd_locked);
   EXPECT_EQ(m["parameters"]["inertias"]["J1"], 0.40);
+  EXPECT_EQ(m["solver"]["integrator"], "bdf");  // auto keeps BDF where there are clutches
   // The on-coming clutch's slip is gone at the end.
   EXPECT_NEAR(c.rows.back()[c.column("slip_clutch_odd")], 0.0, 1e-3);
 }
@@ -201,6 +203,7 @@ TEST(SiftSimulate, UsageErrorsExitTwo) {
       {"simulate", "steady", "--scheme", "follow", "-o", d / "a.csv"},
       {"simulate", "steady", "-o", d / "a.txt"},
       {"simulate", "sequence", "--gears", "1,3", "-o", d / "a.csv"},
+      {"simulate", "steady", "--integrator", "rk4", "-o", d / "a.csv"},
       {"frf", "--input", "J9", "-o", d / "f.csv"},
       {"modes", "--gear", "7"}};
   for (const auto& args : cases) {
@@ -278,6 +281,31 @@ TEST(SiftSensitivity, MatchesTheLibrary) {
   EXPECT_NEAR(c.rows[4][col], s(4, 3).imag(), 1e-9 * std::abs(s(4, 3)));
 }
 
+TEST(SiftSimulate, IntegratorIsChosenAndRecorded) {
+  // A steady run without clutches: auto takes the explicit Runge-Kutta method; --integrator
+  // names one; the manifest says which ran. The two agree to 1e-5 of the twist's scale: each
+  // is that close to a tight reference at the default rtol 1e-8 (IntegratorChoiceTest).
+  sift::test::TempDir d;
+  std::vector<Csv> traces;
+  for (const char* integrator : {"auto", "bdf", "erk"}) {
+    const std::string out = d / (std::string(integrator) + ".csv");
+    const auto r = run_sift({"simulate", "steady", "--gear", "3", "--rpm", "1800", "--duration",
+                             "0.5", "--fs", "2000", "--integrator", integrator, "-o", out});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json m = json::parse(sift::test::slurp(out + ".manifest.json"));
+    EXPECT_EQ(m["solver"]["integrator"], std::string(integrator) == "bdf" ? "bdf" : "erk");
+    EXPECT_EQ(m["solver"]["jac_evals"].get<long>() > 0, std::string(integrator) == "bdf");
+    traces.push_back(read_csv(out));
+  }
+  const std::size_t col = traces[1].column("theta_J2-theta_J1");
+  double scale = 0.0;
+  for (const auto& row : traces[1].rows) scale = std::max(scale, std::abs(row[col]));
+  ASSERT_GT(scale, 1e-3);
+  for (std::size_t k = 0; k < traces[1].rows.size(); ++k) {
+    ASSERT_NEAR(traces[2].rows[k][col], traces[1].rows[k][col], 1e-5 * scale) << k;
+  }
+}
+
 TEST(SiftBenchSim, ReportsTheRealTimeFactor) {
   const auto r = run_sift({"bench", "sim", "--duration", "0.2", "--json", "-", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -285,6 +313,17 @@ TEST(SiftBenchSim, ReportsTheRealTimeFactor) {
   EXPECT_GT(j["realtime_factor"].get<double>(), 0.0);
   EXPECT_GT(j["rhs_per_sim_s"].get<double>(), 0.0);
   EXPECT_EQ(j["rows"], 2001);
+  // auto (the explicit method on this sweep) and BDF, timed in the same run.
+  EXPECT_EQ(j["integrator"], "erk");
+  EXPECT_EQ(j["bdf"]["integrator"], "bdf");
+  EXPECT_GT(j["bdf"]["jac_per_sim_s"].get<double>(), 0.0);
+  EXPECT_GT(j["speedup_over_bdf"].get<double>(), 0.0);
+  const auto one = run_sift(
+      {"bench", "sim", "--duration", "0.1", "--integrator", "bdf", "--json", "-", "--quiet"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const json k = json::parse(one.out);
+  EXPECT_EQ(k["integrator"], "bdf");
+  EXPECT_FALSE(k.contains("bdf"));
 }
 
 TEST(PowertrainConfig, SampleEqualsTheBuiltInDefaultsAndRoundTrips) {
