@@ -45,7 +45,7 @@ struct SolverOptions {
   Integrator integrator = Integrator::automatic;
   double stick_stabilisation = 200.0;  ///< 1/s, Baumgarte rate pulling a stuck clutch's slip to 0
   InertiaVariant variant = InertiaVariant::consistent;
-  /// Called now and then with the fraction of the interval done, [0, 1]. Never from a CVODE
+  /// Called now and then with the fraction of the interval done, [0, 1]. Never from a SUNDIALS
   /// callback; may be empty.
   std::function<void(double)> progress{};
   void validate() const;
@@ -97,7 +97,7 @@ struct SimResult {
   std::vector<ClutchEvent> events;
   State final_state;  ///< at the last time reached
   Status status = Status::success;
-  std::string message;  ///< CVODE flag name, time and handler message on failure
+  std::string message;  ///< the integrator's flag name, time and handler message on failure
   SolverStats stats;
   Integrator integrator = Integrator::bdf;  ///< the one that ran (never `automatic`)
   [[nodiscard]] bool ok() const noexcept { return status == Status::success; }
