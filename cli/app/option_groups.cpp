@@ -94,6 +94,15 @@ void add_spectrum_options(Command* cmd, SpectrumArgs& a) {
                 "Spread each sample over the bins its instantaneous frequency passes through to "
                 "the next sample's: a continuous ridge on bins finer than the frequency's change "
                 "per sample (totals unchanged)");
+  cmd->add_option("--block", a.block,
+                  "Block-wise decomposition of long signals: auto (above 2^21 samples), off, or "
+                  "SECONDS of signal kept per block; each block is decomposed with "
+                  "--block-overlap on each side into a fixed number of IMFs, bounded by the "
+                  "overlap (docs/conventions-hht.md#block-wise-spectrum)");
+  cmd->add_option("--block-overlap", a.block_overlap,
+                  "Seconds decomposed beyond each side of a block (0 = 16384 samples); the "
+                  "slowest IMF kept must fit in it: floor(log2(overlap samples)) IMFs, 14 by default")
+      ->check(NonNegativeNumber);
 }
 
 void add_smooth_options(Command* cmd, SmoothArgs& a, const std::string& time_unit,

@@ -39,6 +39,19 @@ double threads_of(const EmdArgs& a) {
   return static_cast<double>(a.threads == 0 ? hw : a.threads);
 }
 
+/// The sparse spectrum of n samples (24 bytes an entry; with --spread a sample may fill several
+/// bins) and `dense_maps` dense steps x bins copies of it.
+double spectrum_bytes(std::size_t n, std::size_t imfs, const SpectrumArgs& s, double dense_maps) {
+  const std::size_t decimation =
+      s.decimate > 0 ? s.decimate : std::max<std::size_t>(1, (n + 1999) / 2000);
+  const double steps = static_cast<double>((n + decimation - 1) / decimation);
+  const auto bins = static_cast<double>(s.bins);
+  const auto len = static_cast<double>(n);
+  const double entries =
+      static_cast<double>(imfs) * std::min(len * (s.spread ? 8.0 : 1.0), steps * bins) * 24.0;
+  return entries + steps * bins * kDouble * dense_maps;
+}
+
 }  // namespace
 
 std::size_t imf_bound(std::size_t n, const EmdArgs& a) {
@@ -81,17 +94,12 @@ void check_decomposition_memory(std::size_t n, const EmdArgs& a, const std::stri
 }
 
 double hilbert_bytes(std::size_t n, std::size_t imfs, const SpectrumArgs& s, double dense_maps) {
-  const std::size_t decimation =
-      s.decimate > 0 ? s.decimate : std::max<std::size_t>(1, (n + 1999) / 2000);
-  const double steps = static_cast<double>((n + decimation - 1) / decimation);
-  const auto bins = static_cast<double>(s.bins);
   const auto len = static_cast<double>(n);
   const auto k = static_cast<double>(imfs);
   // Amplitude, phase and frequency per sample and IMF (and a flag byte), the analytic signal's
-  // FFT buffers, the sparse entries (24 bytes; with --spread a sample may fill several bins).
+  // FFT buffers.
   const double instantaneous = len * k * (3.0 * kDouble + 1.0) + 6.0 * len * kDouble;
-  const double entries = k * std::min(len * (s.spread ? 8.0 : 1.0), steps * bins) * 24.0;
-  return len * k * kDouble + instantaneous + entries + steps * bins * kDouble * dense_maps;
+  return len * k * kDouble + instantaneous + spectrum_bytes(n, imfs, s, dense_maps);
 }
 
 void check_hilbert_memory(std::size_t n, const EmdArgs& e, const SpectrumArgs& s,
@@ -104,6 +112,23 @@ void check_hilbert_memory(std::size_t n, const EmdArgs& e, const SpectrumArgs& s
                                "bins of {} samples)",
                                s.bins, decimation, steps, s.bins, n),
                    "give fewer --bins or a larger --decimate");
+}
+
+void check_blockwise_memory(std::size_t n, std::size_t extended, const EmdArgs& e,
+                            const SpectrumArgs& s, double dense_maps) {
+  const std::size_t k = imf_bound(extended, e);
+  const std::size_t decimation =
+      s.decimate > 0 ? s.decimate : std::max<std::size_t>(1, (n + 1999) / 2000);
+  // One block's decomposition and attributes, and the spectrum of the whole signal.
+  SpectrumArgs whole = s;
+  whole.decimate = decimation;
+  const double bytes = decomposition_bytes(extended, e) + hilbert_bytes(extended, k, whole, 0.0) +
+                       spectrum_bytes(n, k, whole, dense_maps);
+  io::check_memory(bytes,
+                   fmt::format("the block-wise Hilbert spectrum (blocks of {} samples with their "
+                               "overlaps; --bins {}, --decimate {}: {} steps of {} samples)",
+                               extended, s.bins, decimation, (n + decimation - 1) / decimation, n),
+                   "give fewer --bins, a larger --decimate or a shorter --block");
 }
 
 double stft_bytes(std::size_t n, const fft::StftOptions& o, double real_maps) {

@@ -54,6 +54,12 @@ void check_decomposition_memory(std::size_t n, const EmdArgs& a, const std::stri
 void check_hilbert_memory(std::size_t n, const EmdArgs& e, const SpectrumArgs& s,
                           double dense_maps);
 
+/// Refuses a block-wise Hilbert spectrum of n samples over the memory limit: one extended block
+/// of `extended` samples through the decomposition and its instantaneous attributes, and the
+/// whole signal's sparse spectrum with `dense_maps` dense copies.
+void check_blockwise_memory(std::size_t n, std::size_t extended, const EmdArgs& e,
+                            const SpectrumArgs& s, double dense_maps);
+
 /// Bytes of an STFT of n samples with `o`: the frames x bins complex spectrogram, `real_maps`
 /// real frames x bins copies of it, and the frame buffers and FFT plan.
 [[nodiscard]] double stft_bytes(std::size_t n, const fft::StftOptions& o, double real_maps);

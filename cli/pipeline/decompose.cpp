@@ -413,4 +413,136 @@ HhtRun run_hht(const io::Channel& ch, const EmdArgs& e, const SpectrumArgs& s, c
   return r;
 }
 
+BlockPlan block_plan(std::size_t n, double fs, const EmdArgs& e, const SpectrumArgs& s,
+                     const std::string& unsupported) {
+  BlockPlan p;
+  if (s.block == "off") return p;
+  const bool forced = s.block != "auto";
+  double seconds = 0.0;
+  if (forced) {
+    const auto v = parse_number_list(
+        s.block, [](double x) { return x > 0.0 && std::isfinite(x); },
+        [&](std::string_view) {
+          return InputError(fmt::format(
+              "--block '{}': write auto, off or the seconds kept per block (above 0)", s.block));
+        });
+    if (v.size() != 1) {
+      throw InputError(fmt::format(
+          "--block '{}': write auto, off or the seconds kept per block (above 0)", s.block));
+    }
+    seconds = v.front().value;
+  }
+  // What the blocks cannot do: a reason from the command, or from the decomposition.
+  std::string why = unsupported;
+  if (why.empty() && wants_rpm(e)) why = "--mask " + e.mask + " (order masks follow the run)";
+  if (why.empty() && (e.mask == "zc" || e.mask == "auto")) {
+    why = "--mask " + e.mask + " (each block would choose its own masks)";
+  }
+  if (!forced && (n <= kBlockwiseAbove || !why.empty())) return p;
+  if (!why.empty()) {
+    throw InputError(fmt::format("--block {}: {} is not done block-wise; give --block off",
+                                 s.block, why));
+  }
+  const auto samples_of = [fs](double sec) {
+    return static_cast<std::size_t>(std::llround(std::min(sec * fs, 1e15)));
+  };
+  p.blockwise = true;
+  p.options.block = forced ? std::max<std::size_t>(1, samples_of(seconds)) : kBlockInterior;
+  p.options.overlap =
+      s.block_overlap > 0.0 ? std::max<std::size_t>(1, samples_of(s.block_overlap)) : kBlockOverlap;
+  const std::size_t reach = hht::blockwise_imfs(p.options.overlap);
+  if (!e.mask.empty()) {
+    p.options.imfs = imf_bound(n, e);  // one per mask
+  } else if (e.max_imfs && *e.max_imfs > 0) {
+    if (*e.max_imfs > reach) {
+      throw InputError(fmt::format(
+          "--max-imfs {}: a block overlap of {} samples holds {} IMFs (floor(log2 overlap)); "
+          "give a longer --block-overlap or fewer IMFs",
+          *e.max_imfs, p.options.overlap, reach));
+    }
+    p.options.imfs = *e.max_imfs;
+  } else {
+    p.options.imfs = reach;
+  }
+  return p;
+}
+
+hht::HilbertSpectrum run_blockwise(io::ChannelReader& in, const EmdArgs& e, const SpectrumArgs& s,
+                                   const Globals& g, const BlockPlan& plan, double dense_maps) {
+  const std::size_t n = in.size();
+  const double fs = in.sample_rate();
+  const auto io = instantaneous_options(s, fs);
+  const auto so = spectrum_options(s, n);
+  if (so.grid.fmax != 0.0 && so.grid.fmax <= so.grid.fmin) {
+    throw InputError(fmt::format("--fmax {} must be above --fmin {}", so.grid.fmax, so.grid.fmin));
+  }
+  const hht::BlockwiseOptions& bo = plan.options;
+  const std::size_t extended = std::min(n, bo.block + 2 * bo.overlap);
+  EmdArgs per_block = e;
+  per_block.max_imfs = bo.imfs;
+  check_blockwise_memory(n, extended, per_block, s, dense_maps);
+  io::Progress bar("blocks", (n + bo.block - 1) / bo.block, io::Progress::wanted(g.quiet));
+  hht::BlockwiseOptions o = bo;
+  o.progress = [&bar](std::size_t done, std::size_t) { bar.update(done); };
+  Globals quiet = g;
+  quiet.quiet = true;  // no bar or warning per block: one line for the run below
+  std::size_t capped = 0, capped_blocks = 0, first_capped = 0;
+  auto spectrum = hht::blockwise_hilbert_spectrum(
+      n, [&in](std::size_t first, std::span<double> out) { in.read(first, out); },
+      [&](std::span<const double> x, std::size_t first, std::size_t imfs) {
+        EmdArgs b = per_block;
+        b.max_imfs = imfs;
+        b.seed = e.seed + first;
+        hht::Decomposition d = decompose(x, b, quiet, fs);
+        const auto k = static_cast<std::size_t>(
+            std::count_if(d.stats.begin(), d.stats.end(), [](const hht::ImfStats& st) {
+              return !st.converged;
+            }));
+        if (k > 0 && capped_blocks++ == 0) first_capped = first;
+        capped += k;
+        return d;
+      },
+      io, so, o);
+  bar.finish();
+  if (capped > 0 && !g.quiet) {
+    fmt::print(stderr,
+               "sift: warning: {} IMF(s) in {} block(s) hit the sifting cap (first in the block "
+               "from {:.6g} s) without meeting the stop rule; raise --max-siftings or try "
+               "--stop sd:0.2\n",
+               capped, capped_blocks, static_cast<double>(first_capped) / fs);
+  }
+  return spectrum;
+}
+
+SpectrumRun spectrum_run(const InputArgs& in, const EmdArgs& e, const SpectrumArgs& s,
+                         const Globals& g, double dense_maps) {
+  SpectrumRun out;
+  DecompositionInput input;
+  if (s.block == "off" || wants_rpm(e)) {
+    input = load_decomposition_input(in, e);
+  } else {
+    io::ReadOptions ro;
+    ro.sample_rate = in.sample_rate;
+    ro.allow_nonfinite = in.allow_nonfinite;
+    io::ChannelReader reader(in.path, ro, in.channel);
+    const BlockPlan plan = block_plan(reader.size(), reader.sample_rate(), e, s);
+    if (plan.blockwise) {
+      out.spectrum = run_blockwise(reader, e, s, g, plan, dense_maps);
+      out.imfs = plan.options.imfs;
+      out.channel = reader.name();
+      out.start_time = reader.start_time();
+      out.blockwise = true;
+      return out;
+    }
+    // Decomposed whole: read as load_input reads it (the held channel is that read).
+    input.channel = reader.streamed() ? load_input(in) : reader.take();
+  }
+  HhtRun r = run_hht(input.channel, e, s, g, input.rpm, dense_maps);
+  out.spectrum = std::move(r.spectrum);
+  out.imfs = r.decomposition.size();
+  out.channel = input.channel.name;
+  out.start_time = input.channel.start_time;
+  return out;
+}
+
 }  // namespace sift::cli

@@ -13,10 +13,12 @@
 
 #include "pipeline/globals.hpp"
 #include "pipeline/inputs.hpp"
+#include "sift/hht/blockwise.hpp"
 #include "sift/hht/decomposition.hpp"
 #include "sift/hht/instantaneous.hpp"
 #include "sift/hht/options.hpp"
 #include "sift/hht/spectrum.hpp"
+#include "sift/io/channel_reader.hpp"
 #include "sift/io/signal.hpp"
 
 namespace sift::cli {
@@ -96,7 +98,38 @@ struct SpectrumArgs {
   std::size_t decimate = 0;  ///< 0 = automatic: about 2000 time steps
   bool keep_unreliable = false;
   bool spread = false;  ///< spread each sample over the bins its IF passes to the next
+  std::string block = "auto";  ///< --block: auto | off | SECONDS kept per block
+  double block_overlap = 0.0;  ///< --block-overlap, s; 0 = kBlockOverlap samples
 };
+
+/// --block auto decomposes block by block above this many samples (105 s at 20 kHz); shorter
+/// signals are decomposed whole, as without the option.
+inline constexpr std::size_t kBlockwiseAbove = std::size_t{1} << 21;
+/// The automatic interior of a block, samples (6.6 s at 20 kHz).
+inline constexpr std::size_t kBlockInterior = std::size_t{1} << 17;
+/// The automatic overlap on each side of a block, samples (0.82 s at 20 kHz): 14 IMFs.
+inline constexpr std::size_t kBlockOverlap = std::size_t{1} << 14;
+
+/// Whether and how a signal of n samples at fs is decomposed block by block.
+struct BlockPlan {
+  bool blockwise = false;
+  hht::BlockwiseOptions options;  ///< block, overlap and imfs resolved
+};
+/// --block as `s` asks for n samples at fs Hz: auto is block-wise above kBlockwiseAbove
+/// samples unless `unsupported` (a reason, e.g. "--view orders") or the decomposition asks for
+/// what the blocks cannot do (order masks, automatic masks); SECONDS forces it and refuses
+/// (InputError) what it cannot do, naming the reason. K is --max-imfs (refused above what the
+/// overlap holds) or hht::blockwise_imfs(overlap).
+[[nodiscard]] BlockPlan block_plan(std::size_t n, double fs, const EmdArgs& e,
+                                   const SpectrumArgs& s, const std::string& unsupported = {});
+
+/// The block-wise Hilbert spectrum of `in`, read piece by piece: each block decomposed as
+/// decompose() would (with K IMFs; ensembles seeded with --seed + the block's first sample),
+/// one warning line for the blocks whose IMFs hit the sifting cap, a progress bar over the
+/// blocks unless quiet. Refuses first (io::Error) what exceeds the memory limit.
+[[nodiscard]] hht::HilbertSpectrum run_blockwise(io::ChannelReader& in, const EmdArgs& e,
+                                                 const SpectrumArgs& s, const Globals& g,
+                                                 const BlockPlan& plan, double dense_maps = 0.0);
 [[nodiscard]] hht::InstantaneousOptions instantaneous_options(const SpectrumArgs& a, double fs);
 
 /// --smooth-time, --smooth-freq: Gaussian smoothing of a Hilbert-spectrum map for display
@@ -124,5 +157,19 @@ struct HhtRun {
 [[nodiscard]] HhtRun run_hht(const io::Channel& ch, const EmdArgs& e, const SpectrumArgs& s,
                              const Globals& g, std::span<const double> rpm = {},
                              double dense_maps = 0.0);
+
+/// The Hilbert spectrum of the input channel, as the three spectrum commands compute it.
+struct SpectrumRun {
+  hht::HilbertSpectrum spectrum;
+  std::size_t imfs = 0;  ///< of the decomposition (of each block, block-wise)
+  std::string channel;   ///< its name
+  std::optional<double> start_time;
+  bool blockwise = false;
+};
+/// Block by block (run_blockwise, the channel read piece by piece) when block_plan says so,
+/// otherwise run_hht on the whole channel (with the shaft speed of order masks).
+[[nodiscard]] SpectrumRun spectrum_run(const InputArgs& in, const EmdArgs& e,
+                                       const SpectrumArgs& s, const Globals& g,
+                                       double dense_maps = 0.0);
 
 }  // namespace sift::cli

@@ -23,25 +23,6 @@ constexpr std::array kValueNames{
     detail::Named<SpectrumValue>{"energy", SpectrumValue::energy},
     detail::Named<SpectrumValue>{"amplitude", SpectrumValue::amplitude}};
 
-// Adds one sample's contribution to the block's entries; consecutive samples of one IMF in
-// the same bin are merged on the fly (the common case), the rest by merge_block().
-struct Accumulator {
-  std::vector<SpectrumEntry> block;
-  std::vector<std::ptrdiff_t> last;  // per IMF: index in `block` of its latest entry, or -1
-
-  void add(std::uint32_t bin, std::uint32_t imf, double f, double c) {
-    const std::ptrdiff_t at = last[imf];
-    if (at >= 0 && block[static_cast<std::size_t>(at)].bin == bin) {
-      auto& e = block[static_cast<std::size_t>(at)];
-      e.frequency += c * f;
-      e.value += c;
-      return;
-    }
-    last[imf] = static_cast<std::ptrdiff_t>(block.size());
-    block.push_back({bin, imf, c * f, c});
-  }
-};
-
 // Sorts the block by (bin, imf), merges equal keys, and appends it, turning the sums into a
 // mean over `count` samples and the frequency sums into weighted means.
 void flush_block(std::vector<SpectrumEntry>& block, std::size_t count,
@@ -174,68 +155,120 @@ double HilbertSpectrum::total() const noexcept {
   return sum;
 }
 
-HilbertSpectrum hilbert_spectrum(const Instantaneous& inst, const HilbertSpectrumOptions& opts) {
+HilbertSpectrumBuilder::HilbertSpectrumBuilder(std::size_t samples, std::size_t imfs,
+                                               double sample_rate,
+                                               const HilbertSpectrumOptions& opts)
+    : opts_(opts) {
   opts.validate();
-  HilbertSpectrum s;
-  s.grid = opts.grid.resolved(inst.sample_rate);
-  s.value = opts.value;
-  s.sample_rate = inst.sample_rate;
-  s.decimation = opts.decimation;
-  s.samples = inst.samples();
-  s.imfs = inst.imfs();
-  const std::size_t n = s.samples, k = s.imfs, d = s.decimation;
+  s_.grid = opts.grid.resolved(sample_rate);
+  s_.value = opts.value;
+  s_.sample_rate = sample_rate;
+  s_.decimation = opts.decimation;
+  s_.samples = samples;
+  s_.imfs = imfs;
+  const std::size_t n = samples, d = s_.decimation;
   const std::size_t steps = (n + d - 1) / d;
-  s.times.resize(steps);
-  s.offsets.assign(steps + 1, 0);
-  s.entries.reserve(steps * k);
-  Accumulator acc;
-  acc.last.assign(k, -1);
-  const std::vector<double> edges = opts.spread ? s.grid.edges() : std::vector<double>{};
-  const auto kept = [&](Eigen::Index row, Eigen::Index col) {
-    if ((inst.flags(row, col) & opts.exclude) != 0) return false;
-    return inst.amplitude(row, col) > 0.0;
-  };
+  s_.times.resize(steps);
+  s_.offsets.assign(steps + 1, 0);
   for (std::size_t j = 0; j < steps; ++j) {
     const std::size_t begin = j * d, count = std::min(d, n - begin);
-    s.times[j] =
-        (static_cast<double>(begin) + 0.5 * static_cast<double>(count - 1)) / s.sample_rate;
-    std::fill(acc.last.begin(), acc.last.end(), -1);
+    s_.times[j] =
+        (static_cast<double>(begin) + 0.5 * static_cast<double>(count - 1)) / s_.sample_rate;
+  }
+  last_.assign(imfs, -1);
+  if (opts.spread) edges_ = s_.grid.edges();
+}
+
+void HilbertSpectrumBuilder::add_sample(std::uint32_t bin, std::uint32_t imf, double f,
+                                        double c) {
+  // Consecutive samples of one IMF in the same bin are merged on the fly (the common case),
+  // the rest by flush_block().
+  const std::ptrdiff_t at = last_[imf];
+  if (at >= 0 && block_[static_cast<std::size_t>(at)].bin == bin) {
+    auto& e = block_[static_cast<std::size_t>(at)];
+    e.frequency += c * f;
+    e.value += c;
+    return;
+  }
+  last_[imf] = static_cast<std::ptrdiff_t>(block_.size());
+  block_.push_back({bin, imf, c * f, c});
+}
+
+void HilbertSpectrumBuilder::add(const Instantaneous& inst, std::size_t first, std::size_t last) {
+  constexpr const char* kWhere = "hht::HilbertSpectrumBuilder::add";
+  if (inst.imfs() > s_.imfs) fail(kWhere, "inst.imfs()", inst.imfs(), "exceeds the builder's imfs");
+  if (first > last || last > inst.samples()) {
+    fail(kWhere, "last", last, "not in [first, inst.samples()]");
+  }
+  if (last - first > s_.samples - next_) {
+    fail(kWhere, "last - first", last - first, "exceeds the samples still to add");
+  }
+  const std::size_t n = s_.samples, d = s_.decimation, k = inst.imfs();
+  const auto rows = static_cast<Eigen::Index>(inst.samples());
+  const auto kept = [&](Eigen::Index row, Eigen::Index col) {
+    if ((inst.flags(row, col) & opts_.exclude) != 0) return false;
+    return inst.amplitude(row, col) > 0.0;
+  };
+  for (std::size_t r = first; r < last;) {
+    const std::size_t j = next_ / d, begin = j * d, end = std::min(begin + d, n);
+    const std::size_t take = std::min(last - r, end - next_);
+    if (next_ == begin) std::fill(last_.begin(), last_.end(), -1);
     for (std::size_t c = 0; c < k; ++c) {
       const auto col = static_cast<Eigen::Index>(c);
-      for (std::size_t i = begin; i < begin + count; ++i) {
+      for (std::size_t i = r; i < r + take; ++i) {
         const auto row = static_cast<Eigen::Index>(i);
-        if ((inst.flags(row, col) & opts.exclude) != 0) continue;
+        if ((inst.flags(row, col) & opts_.exclude) != 0) continue;
         const double a = inst.amplitude(row, col);
-        const double v = opts.value == SpectrumValue::energy ? 0.5 * a * a : a;
+        const double v = opts_.value == SpectrumValue::energy ? 0.5 * a * a : a;
         if (!(v > 0.0)) continue;
         const double f = inst.frequency(row, col);
-        const std::ptrdiff_t b = s.grid.bin_of(f);
-        if (opts.spread && i + 1 < n && kept(row + 1, col)) {
+        const std::ptrdiff_t b = s_.grid.bin_of(f);
+        // The next sample of the signal, when it is in inst.
+        if (opts_.spread && next_ + (i - r) + 1 < n && row + 1 < rows && kept(row + 1, col)) {
           const double g = inst.frequency(row + 1, col);
-          const std::ptrdiff_t bg = s.grid.bin_of(g);
+          const std::ptrdiff_t bg = s_.grid.bin_of(g);
           if (bg != b || b < 0) {
             // The path [min(f, g), max(f, g)] over the bins it overlaps.
             const double lo = std::min(f, g), hi = std::max(f, g);
-            const auto first = static_cast<std::size_t>(
-                std::upper_bound(edges.begin(), edges.end(), lo) - edges.begin());
-            for (std::size_t e = first == 0 ? 0 : first - 1; e + 1 < edges.size(); ++e) {
-              const double a0 = std::max(lo, edges[e]), a1 = std::min(hi, edges[e + 1]);
-              if (edges[e] >= hi) break;
+            const auto from = static_cast<std::size_t>(
+                std::upper_bound(edges_.begin(), edges_.end(), lo) - edges_.begin());
+            for (std::size_t e = from == 0 ? 0 : from - 1; e + 1 < edges_.size(); ++e) {
+              const double a0 = std::max(lo, edges_[e]), a1 = std::min(hi, edges_[e + 1]);
+              if (edges_[e] >= hi) break;
               if (!(a1 > a0)) continue;
-              acc.add(static_cast<std::uint32_t>(e), static_cast<std::uint32_t>(c), 0.5 * (a0 + a1),
-                      v * (a1 - a0) / (hi - lo));
+              add_sample(static_cast<std::uint32_t>(e), static_cast<std::uint32_t>(c),
+                         0.5 * (a0 + a1), v * (a1 - a0) / (hi - lo));
             }
             continue;
           }
         }
         if (b < 0) continue;
-        acc.add(static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c), f, v);
+        add_sample(static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(c), f, v);
       }
     }
-    flush_block(acc.block, count, s.entries);
-    s.offsets[j + 1] = s.entries.size();
+    r += take;
+    next_ += take;
+    if (next_ == end) {
+      flush_block(block_, end - begin, s_.entries);
+      s_.offsets[j + 1] = s_.entries.size();
+    }
   }
-  return s;
+}
+
+HilbertSpectrum HilbertSpectrumBuilder::finish() {
+  if (next_ != s_.samples) {
+    fail("hht::HilbertSpectrumBuilder::finish", "samples added", next_,
+         "must be " + detail::format_value(s_.samples));
+  }
+  return std::move(s_);
+}
+
+HilbertSpectrum hilbert_spectrum(const Instantaneous& inst, const HilbertSpectrumOptions& opts) {
+  opts.validate();
+  HilbertSpectrumBuilder b(inst.samples(), inst.imfs(), inst.sample_rate, opts);
+  b.reserve(b.steps() * inst.imfs());
+  b.add(inst, 0, inst.samples());
+  return b.finish();
 }
 
 fft::RowMatrix<double> gaussian_smooth(const fft::RowMatrix<double>& map, double sigma_steps,

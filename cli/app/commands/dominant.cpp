@@ -135,19 +135,19 @@ Result orders_result(const sift::cli::OrderCut& c, const std::vector<sift::cli::
   return out;
 }
 
-Result hht_track(const sift::io::Channel& ch, std::span<const double> rpm, const Args& a, double lo,
-                 double hi, const sift::cli::Globals& g, std::optional<plot::Heatmap>& map) {
-  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm, a.plot.wanted() ? 1.0 : 0.0);
+// The HHT's track of a spectrum (of the whole channel, or block-wise); rpm for --orders.
+Result hht_track(const hht::HilbertSpectrum& spectrum, std::span<const double> rpm, const Args& a,
+                 double lo, double hi, std::optional<plot::Heatmap>& map) {
   if (a.plot.wanted()) {
-    const bool energy = r.spectrum.value == hht::SpectrumValue::energy;
+    const bool energy = spectrum.value == hht::SpectrumValue::energy;
     map = sift::cli::time_frequency_map(
-        sift::cli::smoothed(r.spectrum.dense(), a.smooth), r.spectrum.times,
-        r.spectrum.grid.centres(), energy ? plot::ZScale::power_db : plot::ZScale::amplitude_db,
-        a.plot, energy ? "energy (dB)" : "amplitude (dB)");
+        sift::cli::smoothed(spectrum.dense(), a.smooth), spectrum.times, spectrum.grid.centres(),
+        energy ? plot::ZScale::power_db : plot::ZScale::amplitude_db, a.plot,
+        energy ? "energy (dB)" : "amplitude (dB)");
   }
   if (!a.orders.empty()) {
     const auto orders = sift::cli::parse_orders(a.orders, "--orders");
-    return orders_result(sift::cli::hht_order_cut(r.spectrum, rpm, orders, a.order_width), orders);
+    return orders_result(sift::cli::hht_order_cut(spectrum, rpm, orders, a.order_width), orders);
   }
   hht::DominantTrackOptions o;
   o.band.fmin = lo;
@@ -156,10 +156,10 @@ Result hht_track(const sift::io::Channel& ch, std::span<const double> rpm, const
   o.max_jump = a.max_jump;
   if (a.tracks) {
     return ridges_result(
-        sift::cli::hht_ridges(r.spectrum, o, static_cast<std::size_t>(*a.tracks), a.ridge_gap),
+        sift::cli::hht_ridges(spectrum, o, static_cast<std::size_t>(*a.tracks), a.ridge_gap),
         a.imf_column);
   }
-  const auto t = hht::dominant_track(r.spectrum, o);
+  const auto t = hht::dominant_track(spectrum, o);
   Result out;
   out.table = {{"time_s", "freq_hz", "energy"}, {t.times, t.freqs, t.values}};
   if (a.imf_column) {
@@ -283,13 +283,34 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
     lo = b.fmin;
     if (std::isfinite(b.fmax)) hi = b.fmax;
   }
-  const auto [ch, rpm] = load(a);
   std::optional<plot::Heatmap> map;
-  Result res = a.method == "hht" ? hht_track(ch, rpm, a, lo, hi, g, map)
-                                 : stft_track(ch, rpm, a, lo, hi, map);
+  Result res;
+  std::optional<double> start;
+  std::string name;
+  const double dense = a.plot.wanted() ? 1.0 : 0.0;
+  if (a.method == "hht" && a.orders.empty()) {
+    // The spectrum alone (block-wise for a long signal).
+    const auto r = sift::cli::spectrum_run(a.in, a.emd, a.spectrum, g, dense);
+    res = hht_track(r.spectrum, {}, a, lo, hi, map);
+    start = r.start_time;
+    name = r.channel;
+  } else {
+    const auto [ch, rpm] = load(a);
+    if (a.method == "hht") {
+      // Refuses a forced --block: the order cut needs the shaft speed of every sample.
+      (void)sift::cli::block_plan(ch.samples.size(), ch.sample_rate, a.emd, a.spectrum,
+                                  "--orders");
+      const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm, dense);
+      res = hht_track(r.spectrum, rpm, a, lo, hi, map);
+    } else {
+      res = stft_track(ch, rpm, a, lo, hi, map);
+    }
+    start = ch.start_time;
+    name = ch.name;
+  }
   if (!a.output.empty()) {
     sift::io::Table shifted = res.table;
-    for (double& v : shifted.columns[0]) v += ch.start_time.value_or(0.0);
+    for (double& v : shifted.columns[0]) v += start.value_or(0.0);
     shifted.nan_is_missing = true;  // a step without a ridge, an order outside the run's speeds
     sift::io::write_table(a.output, shifted, sift::cli::provenance(cmd, g));
   }
@@ -305,7 +326,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
                                                 : "Dominant frequency";
     sift::cli::write_plot(
         {.title =
-             a.plot.title.empty() ? shown + " of " + ch.name + " by " + a.method : a.plot.title,
+             a.plot.title.empty() ? shown + " of " + name + " by " + a.method : a.plot.title,
          .panels = {std::move(p)}},
         a.plot);
   }

@@ -112,6 +112,48 @@ std::vector<double> rpm_from_manifest(const std::string& trace, const sift::io::
   }
 }
 
+void summary_line(const hht::HilbertSpectrum& s, std::size_t imfs, bool blockwise,
+                  const sift::cli::Globals& g) {
+  if (g.quiet) return;
+  fmt::print(stderr, "hht: {} IMFs{}, {} time steps of {} samples, {} bins ({} .. {} Hz)\n", imfs,
+             blockwise ? " per block" : "", s.steps(), s.decimation, s.grid.bins, s.grid.fmin,
+             s.grid.fmax);
+}
+
+// The time x frequency map: the table and the picture.
+void write_time_view(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals& g,
+                     const hht::HilbertSpectrum& spectrum, std::size_t imfs,
+                     const std::string& channel, std::optional<double> start) {
+  namespace plot = sift::plot;
+  const bool energy = a.spectrum.value != "amplitude";
+  const plot::ZScale zscale = energy ? plot::ZScale::power_db : plot::ZScale::amplitude_db;
+  const std::string zlabel = energy ? "energy (dB)" : "amplitude (dB)";
+  std::vector<double> times = spectrum.times;
+  for (double& t : times) t += start.value_or(0.0);
+  const auto m = sift::cli::smoothed(spectrum.dense(), a.smooth);
+  if (!a.output.empty()) {
+    sift::io::write_table(a.output, map_table("time_s", times, spectrum.grid.centres(), m),
+                          sift::cli::provenance(cmd, g));
+  }
+  if (a.plot.wanted()) {
+    plot::Panel p = sift::cli::time_frequency_panel(
+        sift::cli::time_frequency_map(m, times, spectrum.grid.centres(), zscale, a.plot, zlabel),
+        fmt::format("{}, {} IMFs, IF by {}", a.emd.method, imfs, a.spectrum.if_method),
+        a.spectrum.log);
+    sift::cli::write_plot(
+        {.title = a.plot.title.empty() ? "Hilbert spectrum of " + channel : a.plot.title,
+         .panels = {std::move(p)}},
+        a.plot);
+  }
+}
+
+// The time view without a shaft speed: block-wise for a long signal (spectrum_run).
+void run_time_view(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals& g) {
+  const auto r = sift::cli::spectrum_run(a.in, a.emd, a.spectrum, g, 4.0);
+  write_time_view(cmd, a, g, r.spectrum, r.imfs, r.channel, r.start_time);
+  summary_line(r.spectrum, r.imfs, r.blockwise, g);
+}
+
 void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals& g) {
   if (a.output.empty() && !a.plot.wanted()) {
     throw InputError("nothing to write: give -o spectrum.csv|.npy and/or --png/--svg");
@@ -122,6 +164,10 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   const bool energy = a.spectrum.value != "amplitude";
   const plot::ZScale zscale = energy ? plot::ZScale::power_db : plot::ZScale::amplitude_db;
   const std::string zlabel = energy ? "energy (dB)" : "amplitude (dB)";
+  if (!a.rpm_manifest && a.emd.rpm_column.empty() && a.view != "orders") {
+    run_time_view(cmd, a, g);
+    return;
+  }
   sift::io::ReadOptions ro;
   ro.sample_rate = a.in.sample_rate;
   ro.allow_nonfinite = a.in.allow_nonfinite;
@@ -147,6 +193,9 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
                     a.order_bins),
         "give fewer --rpm-bins or --order-bins");
   }
+  // Refuses a forced --block: the shaft speed is read whole.
+  (void)sift::cli::block_plan(ch.samples.size(), ch.sample_rate, a.emd, a.spectrum,
+                              "the shaft speed (--rpm-column, --rpm-from-manifest)");
   // The time view's dense map, its smoothing, the table and the picture.
   const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm, orders_view ? 0.0 : 4.0);
   const sift::io::Provenance prov = sift::cli::provenance(cmd, g);
@@ -174,31 +223,10 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
           a.plot);
     }
   } else {
-    std::vector<double> times = r.spectrum.times;
-    for (double& t : times) t += ch.start_time.value_or(0.0);
-    const auto m = sift::cli::smoothed(r.spectrum.dense(), a.smooth);
-    if (!a.output.empty()) {
-      sift::io::write_table(a.output, map_table("time_s", times, r.spectrum.grid.centres(), m),
-                            prov);
-    }
-    if (a.plot.wanted()) {
-      plot::Panel p = sift::cli::time_frequency_panel(
-          sift::cli::time_frequency_map(m, times, r.spectrum.grid.centres(), zscale, a.plot,
-                                        zlabel),
-          fmt::format("{}, {} IMFs, IF by {}", a.emd.method, r.decomposition.size(),
-                      a.spectrum.if_method),
-          a.spectrum.log);
-      sift::cli::write_plot(
-          {.title = a.plot.title.empty() ? "Hilbert spectrum of " + ch.name : a.plot.title,
-           .panels = {std::move(p)}},
-          a.plot);
-    }
+    write_time_view(cmd, a, g, r.spectrum, r.decomposition.size(), ch.name, ch.start_time);
+    return;
   }
-  if (!g.quiet) {
-    fmt::print(stderr, "hht: {} IMFs, {} time steps of {} samples, {} bins ({} .. {} Hz)\n",
-               r.decomposition.size(), r.spectrum.steps(), r.spectrum.decimation,
-               r.spectrum.grid.bins, r.spectrum.grid.fmin, r.spectrum.grid.fmax);
-  }
+  summary_line(r.spectrum, r.decomposition.size(), false, g);
 }
 
 void setup(sift::cli::Command& app, sift::cli::Globals& g) {

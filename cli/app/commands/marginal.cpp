@@ -58,8 +58,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   }
   std::optional<sift::fft::Band> band;
   if (!a.band.empty()) band = sift::cli::parse_band(a.band, "--band");
-  const auto [ch, rpm] = sift::cli::load_decomposition_input(a.in, a.emd);
-  const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm);  // no dense map
+  const auto r = sift::cli::spectrum_run(a.in, a.emd, a.spectrum, g);  // no dense map
   const auto m = hht::marginal_spectrum(r.spectrum);
   const sift::io::Provenance prov = sift::cli::provenance(cmd, g);
   const std::string value_name = a.spectrum.value;
@@ -86,7 +85,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
   if (!a.energy.empty()) {
     sift::io::Table t{{"time_s", "energy"},
                       {r.spectrum.times, hht::instantaneous_energy(r.spectrum)}};
-    for (double& v : t.columns[0]) v += ch.start_time.value_or(0.0);
+    for (double& v : t.columns[0]) v += r.start_time.value_or(0.0);
     if (band) {
       t.names.push_back("band_energy");
       t.columns.push_back(hht::band_energy(r.spectrum, *band));

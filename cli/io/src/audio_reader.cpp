@@ -14,7 +14,9 @@
 #include <memory>
 #include <string_view>
 #include <utility>
+#include <vector>
 
+#include "sift/io/channel_reader.hpp"
 #include "sift/io/error.hpp"
 #include "sift/io/limits.hpp"
 #include "sift/io/paths.hpp"
@@ -316,6 +318,88 @@ Signal parse_audio(const std::string& bytes, const std::string& name, const Read
                             printable(sf_strerror(nullptr))));
   }
   return read_opened(file.get(), info, name, bytes.size(), opts);
+}
+
+}  // namespace sift::io
+
+namespace sift::io {
+
+ChannelReader::Opened open_audio_channel(const std::string& path, const ReadOptions& opts,
+                                         const std::string& channel) {
+  const std::string where = printable(path);
+  const std::uint64_t size = check_readable(path);
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(fmt::format("{}: cannot open", where));
+    check_riff_chunks(
+        [&](std::uint64_t off, unsigned char* buf, std::size_t n) {
+          in.clear();
+          in.seekg(static_cast<std::streamoff>(off));
+          in.read(reinterpret_cast<char*>(buf), static_cast<std::streamsize>(n));
+          return in.gcount() == static_cast<std::streamsize>(n);
+        },
+        size, path);
+  }
+  SF_INFO info{};
+  auto file = std::make_shared<SndfilePtr>(sf_open(path.c_str(), SFM_READ, &info));
+  if (!*file) {
+    throw Error(fmt::format("{}: not a readable audio file ({})", where,
+                            printable(sf_strerror(nullptr))));
+  }
+  if (info.channels <= 0 || info.samplerate <= 0) {
+    throw Error(fmt::format("{}: header gives {} channels at {} Hz", where, info.channels,
+                            info.samplerate));
+  }
+  if (info.frames <= 0) throw Error(fmt::format("{}: no audio frames", where));
+  if (opts.sample_rate && std::abs(*opts.sample_rate - info.samplerate) > 1e-9 * info.samplerate) {
+    throw Error(fmt::format("{}: --fs {} Hz disagrees with the file's {} Hz; drop --fs", where,
+                            *opts.sample_rate, info.samplerate));
+  }
+  const auto channels = static_cast<std::size_t>(info.channels);
+  const auto frames = static_cast<std::size_t>(info.frames);
+  if (channels > 4096) {
+    throw Error(fmt::format("{}: {} channels is more than Sift handles", where, channels));
+  }
+  const std::size_t stored = stored_sample_bytes(info.format);
+  const double samples = static_cast<double>(frames) * static_cast<double>(channels);
+  if (stored > 0 && samples * static_cast<double>(stored) > static_cast<double>(size)) {
+    throw Error(fmt::format(
+        "{}: the header claims {} frames of {} channel{} ({:.0f} bytes of samples), more than "
+        "the file's {} bytes hold; the file is truncated or its header is corrupt",
+        where, frames, channels, channels == 1 ? "" : "s", samples * static_cast<double>(stored),
+        size));
+  }
+  Signal names;
+  names.path = path;
+  for (std::size_t c = 0; c < channels; ++c) {
+    names.channel_names.push_back(fmt::format("ch{}", c + 1));
+  }
+  const std::size_t index = channel_index(names, channel);
+  ChannelReader::Opened o;
+  o.name = names.channel_names[index];
+  o.sample_rate = static_cast<double>(info.samplerate);
+  o.frames = frames;
+  o.read = [file, channels, index, where](std::size_t first, std::span<double> out) {
+    SNDFILE* f = file->get();
+    if (sf_seek(f, static_cast<sf_count_t>(first), SEEK_SET) < 0) {
+      throw Error(fmt::format("{}: cannot seek to frame {}: {}", where, first,
+                              printable(sf_strerror(f))));
+    }
+    constexpr std::size_t kPiece = std::size_t{1} << 16;
+    std::vector<double> buf(std::min(out.size(), kPiece) * channels);
+    for (std::size_t done = 0; done < out.size();) {
+      const std::size_t want = std::min(kPiece, out.size() - done);
+      const sf_count_t got = sf_readf_double(f, buf.data(), static_cast<sf_count_t>(want));
+      if (got != static_cast<sf_count_t>(want)) {
+        throw Error(fmt::format("{}: truncated: frame {} could not be read ({})", where,
+                                first + done + static_cast<std::size_t>(std::max<sf_count_t>(got, 0)),
+                                printable(sf_strerror(f))));
+      }
+      for (std::size_t i = 0; i < want; ++i) out[done + i] = buf[i * channels + index];
+      done += want;
+    }
+  };
+  return o;
 }
 
 }  // namespace sift::io

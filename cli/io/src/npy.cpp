@@ -51,7 +51,8 @@ std::string npy_header(std::size_t rows, std::size_t cols, bool fortran_order,
   return out + dict;
 }
 
-NpyArray parse_npy(const std::string& bytes, const std::string& name) {
+NpyLayout parse_npy_layout(std::string_view bytes, std::uint64_t file_bytes,
+                           const std::string& name) {
   auto fail = [&](const std::string& why) {
     return Error(fmt::format("{}: not a usable NPY file: {}", printable(name), why));
   };
@@ -72,7 +73,7 @@ NpyArray parse_npy(const std::string& bytes, const std::string& name) {
     throw fail(fmt::format("format version {} is not supported", major));
   }
   if (header_len > bytes.size() - offset) throw fail("header cut short");
-  const std::string header = bytes.substr(offset, header_len);
+  const std::string header(bytes.substr(offset, header_len));
   offset += header_len;
 
   // The header is a Python dict literal; only three keys matter. A small scanner rather than
@@ -110,7 +111,9 @@ NpyArray parse_npy(const std::string& bytes, const std::string& name) {
   const bool supported = (kind == 'f' && (width == 4 || width == 8)) ||
                          (kind == 'i' && (width == 2 || width == 4 || width == 8));
   if (!supported) throw fail(fmt::format("dtype {} is not supported", io::quoted(descr)));
-  NpyArray a;
+  NpyLayout a;
+  a.kind = kind;
+  a.width = width;
   const std::string_view order = value_of("fortran_order");
   if (order.substr(0, 4) == "True") {
     a.fortran_order = true;
@@ -151,26 +154,42 @@ NpyArray parse_npy(const std::string& bytes, const std::string& name) {
     throw fail(fmt::format("{} dimensions; expected 1 or 2", a.shape.size()));
   }
   const auto w = static_cast<std::size_t>(width);
-  if (bytes.size() - offset < count * w) {
+  if (file_bytes < offset || file_bytes - offset < count * w) {
     throw fail(fmt::format("truncated: shape needs {} bytes of data, {} present", count * w,
-                           bytes.size() - offset));
+                           file_bytes < offset ? 0 : file_bytes - offset));
   }
+  a.data_offset = offset;
+  return a;
+}
+
+double npy_value(const NpyLayout& a, const char* p) noexcept {
+  if (a.kind == 'f') {
+    return a.width == 8 ? load_le<double>(p) : static_cast<double>(load_le<float>(p));
+  }
+  if (a.width == 2) return load_le<std::int16_t>(p);
+  if (a.width == 4) return load_le<std::int32_t>(p);
+  return static_cast<double>(load_le<std::int64_t>(p));
+}
+
+std::size_t NpyLayout::count() const noexcept {
+  std::size_t c = 1;
+  for (std::size_t d : shape) c *= d;
+  return c;
+}
+
+NpyArray parse_npy(const std::string& bytes, const std::string& name) {
+  const NpyLayout l = parse_npy_layout(bytes, bytes.size(), name);
+  const std::size_t count = l.count();
   // The image, the decoded array and the caller's one copy of it (channels or columns).
   check_memory(static_cast<double>(bytes.size()) + 16.0 * static_cast<double>(count),
                printable(name), "the array is decoded as 8-byte numbers");
+  NpyArray a;
+  a.shape = l.shape;
+  a.fortran_order = l.fortran_order;
   a.data.resize(count);
-  const char* p = bytes.data() + offset;
-  for (std::size_t i = 0; i < count; ++i, p += w) {
-    if (kind == 'f') {
-      a.data[i] = width == 8 ? load_le<double>(p) : static_cast<double>(load_le<float>(p));
-    } else if (width == 2) {
-      a.data[i] = load_le<std::int16_t>(p);
-    } else if (width == 4) {
-      a.data[i] = load_le<std::int32_t>(p);
-    } else {
-      a.data[i] = static_cast<double>(load_le<std::int64_t>(p));
-    }
-  }
+  const char* p = bytes.data() + l.data_offset;
+  const auto w = static_cast<std::size_t>(l.width);
+  for (std::size_t i = 0; i < count; ++i, p += w) a.data[i] = npy_value(l, p);
   return a;
 }
 

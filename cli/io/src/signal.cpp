@@ -4,13 +4,18 @@
 #include <fmt/core.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
+#include "sift/io/channel_reader.hpp"
 #include "sift/io/error.hpp"
 #include "sift/io/json.hpp"
+#include "sift/io/limits.hpp"
 #include "sift/io/npy.hpp"
 #include "sift/io/paths.hpp"
 #include "sift/io/quote.hpp"
@@ -58,6 +63,49 @@ std::vector<std::string> side_columns(const nlohmann::json& j, const std::string
   return names;
 }
 
+/// What the side file `<npy>.json` says: the column names (empty unless one per column) and the
+/// sample rate.
+struct NpySide {
+  std::vector<std::string> names;
+  std::optional<double> rate;
+};
+NpySide npy_side(const std::string& path, std::size_t cols) {
+  NpySide side;
+  const auto j = read_side_file(path);
+  if (!j) return side;
+  side.names = side_columns(*j, path);
+  if (side.names.size() != cols) side.names.clear();
+  if (const auto it = j->find("sample_rate"); it != j->end()) {
+    const double v = it->is_number() ? it->get<double>() : 0.0;
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      throw Error(
+          fmt::format("{}.json: sample_rate: expected a positive number of Hz, got {}",
+                      printable(path),
+                      it->is_number() ? fmt::format("{}", v) : std::string(json_type_name(*it))));
+    }
+    side.rate = v;
+  }
+  return side;
+}
+
+/// The sample rate of an NPY without a time column: the side file's (which --fs must match),
+/// or --fs.
+double npy_rate(const std::string& path, const std::optional<double>& side_rate,
+                const ReadOptions& opts) {
+  const std::string where = printable(path);
+  if (side_rate) {
+    if (opts.sample_rate && std::abs(*opts.sample_rate - *side_rate) > 1e-9 * *side_rate) {
+      throw Error(
+          fmt::format("{}: --fs {} Hz disagrees with the file's {} Hz (side file {}.json); "
+                      "drop --fs",
+                      where, *opts.sample_rate, *side_rate, where));
+    }
+    return *side_rate;
+  }
+  if (opts.sample_rate) return *opts.sample_rate;
+  throw Error(fmt::format("{}: NPY carries no sample rate; give it with --fs HZ", where));
+}
+
 }  // namespace
 
 Signal read_npy(const std::string& path, const ReadOptions& opts) {
@@ -70,21 +118,7 @@ Signal read_npy(const std::string& path, const ReadOptions& opts) {
   const std::size_t cols = a.shape.size() == 2 ? a.shape[1] : 1;
   if (rows == 0 || cols == 0) throw Error(fmt::format("{}: array is empty", where));
   // A side file written by `sift` (<path>.json) may name the columns and give the rate.
-  std::vector<std::string> names;
-  std::optional<double> side_rate;
-  if (const auto j = read_side_file(path)) {
-    names = side_columns(*j, path);
-    if (const auto it = j->find("sample_rate"); it != j->end()) {
-      const double v = it->is_number() ? it->get<double>() : 0.0;
-      if (!(v > 0.0) || !std::isfinite(v)) {
-        throw Error(
-            fmt::format("{}.json: sample_rate: expected a positive number of Hz, got {}", where,
-                        it->is_number() ? fmt::format("{}", v) : std::string(json_type_name(*it))));
-      }
-      side_rate = v;
-    }
-  }
-  if (names.size() != cols) names.clear();
+  auto [names, side_rate] = npy_side(path, cols);
   std::size_t first = 0;
   if (!names.empty() && names.front() == "time_s") first = 1;
   if (first == 1) {
@@ -102,18 +136,8 @@ Signal read_npy(const std::string& path, const ReadOptions& opts) {
     }
     s.sample_rate = axis.sample_rate;
     s.start_time = axis.start;
-  } else if (side_rate) {
-    if (opts.sample_rate && std::abs(*opts.sample_rate - *side_rate) > 1e-9 * *side_rate) {
-      throw Error(
-          fmt::format("{}: --fs {} Hz disagrees with the file's {} Hz (side file {}.json); "
-                      "drop --fs",
-                      where, *opts.sample_rate, *side_rate, where));
-    }
-    s.sample_rate = *side_rate;
-  } else if (opts.sample_rate) {
-    s.sample_rate = *opts.sample_rate;
   } else {
-    throw Error(fmt::format("{}: NPY carries no sample rate; give it with --fs HZ", where));
+    s.sample_rate = npy_rate(path, side_rate, opts);
   }
   for (std::size_t c = first; c < cols; ++c) {
     std::vector<double> col(rows);
@@ -219,36 +243,37 @@ void check_magnitude(const Signal& s) {
       kMaxSampleMagnitude));
 }
 
-Channel select_channel(const Signal& s, const std::string& which) {
+std::size_t channel_index(const Signal& s, const std::string& which) {
   const std::string where = printable(s.path);
-  std::size_t index = 0;
-  if (!which.empty()) {
-    std::size_t k = 0;
-    const auto [ptr, ec] = std::from_chars(which.data(), which.data() + which.size(), k);
-    if (ec == std::errc() && ptr == which.data() + which.size()) {
-      if (k < 1 || k > s.channels.size()) {
-        throw Error(fmt::format(
-            "{}: --channel {} out of range: the file has {} channel{} "
-            "(1..{})",
-            where, which, s.channels.size(), s.channels.size() == 1 ? "" : "s", s.channels.size()));
-      }
-      index = k - 1;
-    } else {
-      std::string names;
-      index = s.channels.size();
-      for (std::size_t c = 0; c < s.channel_names.size(); ++c) {
-        if (s.channel_names[c] == which) index = c;
-        if (c < 20) names += (c ? ", " : "") + printable(s.channel_names[c]);
-      }
-      if (s.channel_names.size() > 20) {
-        names += fmt::format(", ... ({} in all)", s.channel_names.size());
-      }
-      if (index == s.channels.size()) {
-        throw Error(fmt::format("{}: no channel named {}; the channels are: {}", where,
-                                io::quoted(which), names));
-      }
+  const std::size_t count = s.channel_names.size();
+  if (which.empty()) return 0;
+  std::size_t k = 0;
+  const auto [ptr, ec] = std::from_chars(which.data(), which.data() + which.size(), k);
+  if (ec == std::errc() && ptr == which.data() + which.size()) {
+    if (k < 1 || k > count) {
+      throw Error(fmt::format(
+          "{}: --channel {} out of range: the file has {} channel{} "
+          "(1..{})",
+          where, which, count, count == 1 ? "" : "s", count));
     }
+    return k - 1;
   }
+  std::string names;
+  std::size_t index = count;
+  for (std::size_t c = 0; c < count; ++c) {
+    if (s.channel_names[c] == which) index = c;
+    if (c < 20) names += (c ? ", " : "") + printable(s.channel_names[c]);
+  }
+  if (count > 20) names += fmt::format(", ... ({} in all)", count);
+  if (index == count) {
+    throw Error(fmt::format("{}: no channel named {}; the channels are: {}", where,
+                            io::quoted(which), names));
+  }
+  return index;
+}
+
+Channel select_channel(const Signal& s, const std::string& which) {
+  const std::size_t index = channel_index(s, which);
   Channel ch;
   ch.path = s.path;
   ch.name = s.channel_names[index];
@@ -256,6 +281,138 @@ Channel select_channel(const Signal& s, const std::string& which) {
   ch.samples = s.channels[index];
   ch.start_time = s.start_time;
   return ch;
+}
+
+namespace {
+
+/// A 1-D or 2-D NPY's channel read piece by piece, or nullopt when the side file names a time
+/// column (whose uniformity needs the whole column: the caller reads the file whole).
+std::optional<ChannelReader::Opened> open_npy_channel(const std::string& path,
+                                                      const ReadOptions& opts,
+                                                      const std::string& channel) {
+  const std::string where = printable(path);
+  const std::uint64_t size = check_readable(path);
+  constexpr std::uint64_t kHead = std::uint64_t{1} << 20;  // far beyond any real header
+  auto in = std::make_shared<std::ifstream>(path, std::ios::binary);
+  if (!*in) throw Error(fmt::format("{}: cannot open", where));
+  std::string head(static_cast<std::size_t>(std::min(size, kHead)), '\0');
+  in->read(head.data(), static_cast<std::streamsize>(head.size()));
+  if (in->gcount() != static_cast<std::streamsize>(head.size())) {
+    throw Error(fmt::format("{}: read failed", where));
+  }
+  const NpyLayout l = parse_npy_layout(head, size, path);
+  const std::size_t rows = l.shape[0];
+  const std::size_t cols = l.shape.size() == 2 ? l.shape[1] : 1;
+  if (rows == 0 || cols == 0) throw Error(fmt::format("{}: array is empty", where));
+  const NpySide side = npy_side(path, cols);
+  if (!side.names.empty() && side.names.front() == "time_s") return std::nullopt;
+  Signal names;
+  names.path = path;
+  for (std::size_t c = 0; c < cols; ++c) {
+    names.channel_names.push_back(side.names.empty() ? fmt::format("col{}", c + 1)
+                                                     : side.names[c]);
+  }
+  const std::size_t index = channel_index(names, channel);
+  ChannelReader::Opened o;
+  o.name = names.channel_names[index];
+  o.sample_rate = npy_rate(path, side.rate, opts);
+  o.frames = rows;
+  o.read = [in, l, rows, cols, index, where](std::size_t first, std::span<double> out) {
+    const auto w = static_cast<std::size_t>(l.width);
+    // Row-major 2-D: whole rows are read and the column picked; otherwise the column is
+    // contiguous.
+    const bool strided = cols > 1 && !l.fortran_order;
+    const std::size_t stride = strided ? cols : 1;
+    constexpr std::size_t kPiece = std::size_t{1} << 16;
+    std::string buf;
+    for (std::size_t done = 0; done < out.size();) {
+      const std::size_t want = std::min(kPiece, out.size() - done), row = first + done;
+      // The element of (row, index) in the file's order.
+      const std::size_t at = strided ? row * cols + index : l.fortran_order ? index * rows + row : row;
+      buf.resize(((want - 1) * stride + 1) * w);
+      in->clear();
+      in->seekg(static_cast<std::streamoff>(l.data_offset + at * w));
+      in->read(buf.data(), static_cast<std::streamsize>(buf.size()));
+      if (in->gcount() != static_cast<std::streamsize>(buf.size())) {
+        throw Error(fmt::format("{}: read failed at row {}", where, first + done));
+      }
+      for (std::size_t i = 0; i < want; ++i) out[done + i] = npy_value(l, buf.data() + i * stride * w);
+      done += want;
+    }
+  };
+  return o;
+}
+
+}  // namespace
+
+ChannelReader::ChannelReader(const std::string& path, const ReadOptions& opts,
+                             const std::string& channel)
+    : path_(path), allow_nonfinite_(opts.allow_nonfinite) {
+  const std::string ext = extension_of(path);
+  const bool text = ext == ".csv" || ext == ".txt" || ext == ".tsv";
+  if (!text && !(opts.sample_rate && !(*opts.sample_rate > 0.0 &&
+                                       std::isfinite(*opts.sample_rate)))) {
+    note_input(path);  // no output of this run may replace it
+    std::optional<Opened> o = ext == ".npy" ? open_npy_channel(path, opts, channel)
+                                            : std::optional(open_audio_channel(path, opts, channel));
+    if (o) {
+      if (!(o->sample_rate > 0.0) || !std::isfinite(o->sample_rate)) {
+        throw Error(fmt::format("{}: sample rate {} Hz is not positive", printable(path),
+                                o->sample_rate));
+      }
+      name_ = std::move(o->name);
+      sample_rate_ = o->sample_rate;
+      frames_ = o->frames;
+      read_ = std::move(o->read);
+      streamed_ = true;
+      return;
+    }
+  }
+  Signal s = read_signal(path, opts);  // the CSV readers, and every refusal of a bad --fs
+  const std::size_t index = channel_index(s, channel);
+  name_ = s.channel_names[index];
+  sample_rate_ = s.sample_rate;
+  start_time_ = s.start_time;
+  held_ = std::move(s.channels[index]);
+  frames_ = held_.size();
+}
+
+Channel ChannelReader::take() {
+  Channel ch;
+  ch.path = path_;
+  ch.name = name_;
+  ch.sample_rate = sample_rate_;
+  ch.start_time = start_time_;
+  ch.samples = std::move(held_);
+  frames_ = 0;
+  return ch;
+}
+
+void ChannelReader::read(std::size_t first, std::span<double> out) {
+  if (first > frames_ || out.size() > frames_ - first) {
+    throw Error(fmt::format("{}: samples [{}, {}) are outside the {} the channel has",
+                            printable(path_), first, first + out.size(), frames_));
+  }
+  if (!streamed_) {
+    std::copy_n(held_.begin() + static_cast<std::ptrdiff_t>(first), out.size(), out.begin());
+    return;
+  }
+  read_(first, out);
+  // read_signal's checks, on the piece.
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double v = out[i];
+    if (!std::isfinite(v) && !allow_nonfinite_) {
+      throw Error(fmt::format(
+          "{}: NaN/Inf sample (channel {}, sample {}); clean the data or pass --allow-nonfinite",
+          printable(path_), printable(name_), first + i));
+    }
+    if (std::isfinite(v) && std::abs(v) > kMaxSampleMagnitude) {
+      throw Error(fmt::format(
+          "{}: samples reach {:.3g} (at sample {}, channel {}); Sift accepts |x| <= {:g} so that "
+          "energies (squares, sums of squares) stay finite; rescale the data",
+          printable(path_), std::abs(v), first + i, printable(name_), kMaxSampleMagnitude));
+    }
+  }
 }
 
 }  // namespace sift::io

@@ -2,6 +2,7 @@
 // Umbrella header of sift::hht.
 #pragma once
 
+#include "sift/hht/blockwise.hpp"
 #include "sift/hht/decomposition.hpp"
 #include "sift/hht/emd.hpp"
 #include "sift/hht/extrema.hpp"

@@ -112,6 +112,38 @@ struct HilbertSpectrum {
 [[nodiscard]] HilbertSpectrum hilbert_spectrum(const Instantaneous& inst,
                                                const HilbertSpectrumOptions& opts = {});
 
+/// The spectrum of a signal of `samples` samples built from its instantaneous attributes given
+/// piece by piece, in order: hilbert_spectrum() is one piece holding the whole signal, the
+/// block-wise spectrum (blockwise.hpp) one piece per block interior. The steps are those of the
+/// whole signal; a step cut by the end of a piece is completed by the next one.
+class HilbertSpectrumBuilder {
+ public:
+  /// Options validated; `imfs` is K, the IMF columns a piece may have.
+  HilbertSpectrumBuilder(std::size_t samples, std::size_t imfs, double sample_rate,
+                         const HilbertSpectrumOptions& opts);
+  /// Adds rows [first, last) of `inst` (at most K columns; fewer leave the other IMFs empty) as
+  /// the next last - first samples of the signal. With `spread`, row `last` (when `inst` has
+  /// it) is taken as the sample after them. std::invalid_argument for rows outside `inst`, more
+  /// columns than K or more samples than remain.
+  void add(const Instantaneous& inst, std::size_t first, std::size_t last);
+  /// The spectrum, once every sample has been added (std::invalid_argument otherwise); the
+  /// builder is spent.
+  [[nodiscard]] HilbertSpectrum finish();
+  [[nodiscard]] std::size_t steps() const noexcept { return s_.times.size(); }
+  /// Room for this many entries in the result.
+  void reserve(std::size_t entries) { s_.entries.reserve(entries); }
+
+ private:
+  void add_sample(std::uint32_t bin, std::uint32_t imf, double f, double c);
+
+  HilbertSpectrum s_;
+  HilbertSpectrumOptions opts_;
+  std::vector<double> edges_;          // the grid's edges, for spread
+  std::size_t next_ = 0;               // samples added so far
+  std::vector<SpectrumEntry> block_;   // the entries of the step being filled
+  std::vector<std::ptrdiff_t> last_;   // per IMF: index in block_ of its latest entry, or -1
+};
+
 /// Separable Gaussian smoothing for display, standard deviations in steps (rows) and bins
 /// (columns), [0, inf); 0 leaves that direction alone. Kernels truncated at 3 sigma and
 /// renormalised over the cells inside the map, so a constant map stays constant.

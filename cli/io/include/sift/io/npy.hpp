@@ -6,7 +6,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sift::io {
@@ -21,6 +23,23 @@ struct NpyArray {
     return fortran_order ? data[c * shape[0] + r] : data[r * shape[1] + c];
   }
 };
+
+/// What an NPY header says: the array's shape and order, its dtype and where its data begin.
+struct NpyLayout {
+  std::vector<std::size_t> shape;  ///< 1 or 2 dimensions
+  bool fortran_order = false;
+  char kind = 'f';              ///< 'f' (float) or 'i' (signed integer)
+  int width = 8;                ///< bytes per element: 4 or 8 ('f'), 2, 4 or 8 ('i')
+  std::size_t data_offset = 0;  ///< bytes from the start of the file
+  [[nodiscard]] std::size_t count() const noexcept;  ///< elements
+};
+/// Parses the header at the start of `head` (the first bytes of a file of `file_bytes` bytes,
+/// at least through the header) with parse_npy's rules, and checks that the file holds the
+/// data; Error otherwise.
+[[nodiscard]] NpyLayout parse_npy_layout(std::string_view head, std::uint64_t file_bytes,
+                                         const std::string& name);
+/// The element stored at `p` in the layout's dtype, as a double.
+[[nodiscard]] double npy_value(const NpyLayout& layout, const char* p) noexcept;
 
 /// Parses an NPY image; `name` appears in error messages. Accepts '<f8', '<f4', '<i2', '<i4'
 /// and '<i8' (converted to double), 1-D or 2-D. Throws Error on anything else.

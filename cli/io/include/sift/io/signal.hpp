@@ -74,6 +74,9 @@ struct Channel {
 /// Picks a channel by 1-based index ("2") or by name ("accel_J2"); empty means the only
 /// channel, or the first when there are several. Throws Error when it does not exist.
 [[nodiscard]] Channel select_channel(const Signal& s, const std::string& which);
+/// The 0-based index of the channel select_channel picks (only s.path and s.channel_names are
+/// read); Error when it does not exist.
+[[nodiscard]] std::size_t channel_index(const Signal& s, const std::string& which);
 
 /// Throws Error if any sample is NaN or Inf, giving their count and the first index.
 void check_finite(const Signal& s);
