@@ -99,9 +99,10 @@ void add_spectrum_options(Command* cmd, SpectrumArgs& a) {
                   "SECONDS of signal kept per block; each block is decomposed with "
                   "--block-overlap on each side into a fixed number of IMFs, bounded by the "
                   "overlap (docs/conventions-hht.md#block-wise-spectrum)");
-  cmd->add_option("--block-overlap", a.block_overlap,
-                  "Seconds decomposed beyond each side of a block (0 = 16384 samples); the "
-                  "slowest IMF kept must fit in it: floor(log2(overlap samples)) IMFs, 14 by default")
+  cmd->add_option(
+         "--block-overlap", a.block_overlap,
+         "Seconds decomposed beyond each side of a block (0 = 16384 samples); the "
+         "slowest IMF kept must fit in it: floor(log2(overlap samples)) IMFs, 14 by default")
       ->check(NonNegativeNumber);
 }
 

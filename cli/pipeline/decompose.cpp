@@ -440,8 +440,8 @@ BlockPlan block_plan(std::size_t n, double fs, const EmdArgs& e, const SpectrumA
   }
   if (!forced && (n <= kBlockwiseAbove || !why.empty())) return p;
   if (!why.empty()) {
-    throw InputError(fmt::format("--block {}: {} is not done block-wise; give --block off",
-                                 s.block, why));
+    throw InputError(
+        fmt::format("--block {}: {} is not done block-wise; give --block off", s.block, why));
   }
   const auto samples_of = [fs](double sec) {
     return static_cast<std::size_t>(std::llround(std::min(sec * fs, 1e15)));
@@ -494,10 +494,8 @@ hht::HilbertSpectrum run_blockwise(io::ChannelReader& in, const EmdArgs& e, cons
         b.max_imfs = imfs;
         b.seed = e.seed + first;
         hht::Decomposition d = decompose(x, b, quiet, fs);
-        const auto k = static_cast<std::size_t>(
-            std::count_if(d.stats.begin(), d.stats.end(), [](const hht::ImfStats& st) {
-              return !st.converged;
-            }));
+        const auto k = static_cast<std::size_t>(std::count_if(
+            d.stats.begin(), d.stats.end(), [](const hht::ImfStats& st) { return !st.converged; }));
         if (k > 0 && capped_blocks++ == 0) first_capped = first;
         capped += k;
         return d;

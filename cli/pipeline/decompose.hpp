@@ -97,7 +97,7 @@ struct SpectrumArgs {
   std::string value = "energy";
   std::size_t decimate = 0;  ///< 0 = automatic: about 2000 time steps
   bool keep_unreliable = false;
-  bool spread = false;  ///< spread each sample over the bins its IF passes to the next
+  bool spread = false;         ///< spread each sample over the bins its IF passes to the next
   std::string block = "auto";  ///< --block: auto | off | SECONDS kept per block
   double block_overlap = 0.0;  ///< --block-overlap, s; 0 = kBlockOverlap samples
 };
@@ -168,8 +168,7 @@ struct SpectrumRun {
 };
 /// Block by block (run_blockwise, the channel read piece by piece) when block_plan says so,
 /// otherwise run_hht on the whole channel (with the shaft speed of order masks).
-[[nodiscard]] SpectrumRun spectrum_run(const InputArgs& in, const EmdArgs& e,
-                                       const SpectrumArgs& s, const Globals& g,
-                                       double dense_maps = 0.0);
+[[nodiscard]] SpectrumRun spectrum_run(const InputArgs& in, const EmdArgs& e, const SpectrumArgs& s,
+                                       const Globals& g, double dense_maps = 0.0);
 
 }  // namespace sift::cli

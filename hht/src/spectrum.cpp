@@ -179,8 +179,7 @@ HilbertSpectrumBuilder::HilbertSpectrumBuilder(std::size_t samples, std::size_t 
   if (opts.spread) edges_ = s_.grid.edges();
 }
 
-void HilbertSpectrumBuilder::add_sample(std::uint32_t bin, std::uint32_t imf, double f,
-                                        double c) {
+void HilbertSpectrumBuilder::add_sample(std::uint32_t bin, std::uint32_t imf, double f, double c) {
   // Consecutive samples of one IMF in the same bin are merged on the fly (the common case),
   // the rest by flush_block().
   const std::ptrdiff_t at = last_[imf];

@@ -28,17 +28,6 @@ using testing::HasSubstr;
 constexpr double kFs = 20000.0;
 constexpr std::size_t kN = std::size_t{1} << 16;
 
-// The recording of docs/performance.md ("Long recordings"), 3.3 s of it: a chirp 200 -> 2000 Hz,
-// tones at 50 Hz (0.5) and 3500 Hz (0.3), noise of standard deviation 0.1.
-std::vector<double> recording() {
-  std::vector<double> x = sift::test::linear_chirp(kN, kFs, 200.0, 2000.0);
-  const auto low = sift::test::tone(kN, kFs, 50.0, 0.5);
-  const auto high = sift::test::tone(kN, kFs, 3500.0, 0.3);
-  const auto noise = sift::test::gaussian_noise(kN, 7, 0.1);
-  for (std::size_t i = 0; i < kN; ++i) x[i] += low[i] + high[i] + noise[i];
-  return x;
-}
-
 void write_wav(const std::string& path, const std::vector<double>& x) {
   SF_INFO info{};
   info.samplerate = static_cast<int>(kFs);
@@ -66,8 +55,8 @@ void write_npy(const std::string& path, const std::vector<double>& x) {
 
 // 16384 samples kept per block, 4096 on each side (12 IMFs), fixed siftings (a local stop
 // rule: docs/conventions-hht.md#block-wise-spectrum).
-const std::vector<std::string> kBlocks = {"--block",    "0.8192",    "--block-overlap",
-                                          "0.2048",     "--stop",    "fixed:10"};
+const std::vector<std::string> kBlocks = {"--block", "0.8192", "--block-overlap",
+                                          "0.2048",  "--stop", "fixed:10"};
 
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
   args.insert(args.end(), more.begin(), more.end());
@@ -80,14 +69,20 @@ std::vector<double> column(const Csv& c, std::size_t k) {
   return v;
 }
 
+// `sift COMMAND x.wav` of the recording whole (--block off) into whole.csv and in blocks
+// (kBlocks) into parts.csv, in d; both must succeed.
+void run_whole_and_blocks(const TempDir& d, const std::string& command) {
+  write_wav(d / "x.wav", sift::test::recording(kN, kFs));
+  const auto whole = run_sift(
+      {command, d / "x.wav", "--block", "off", "--stop", "fixed:10", "-o", d / "whole.csv"});
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const auto parts = run_sift(with({command, d / "x.wav", "-o", d / "parts.csv"}, kBlocks));
+  ASSERT_EQ(parts.exit_code, 0) << parts.err;
+}
+
 TEST(SiftBlock, MarginalAgreesWithTheWholeSignalWithinOnePercent) {
   TempDir d;
-  write_wav(d / "x.wav", recording());
-  const auto whole = run_sift(
-      {"marginal", d / "x.wav", "--block", "off", "--stop", "fixed:10", "-o", d / "whole.csv"});
-  ASSERT_EQ(whole.exit_code, 0) << whole.err;
-  const auto parts = run_sift(with({"marginal", d / "x.wav", "-o", d / "parts.csv"}, kBlocks));
-  ASSERT_EQ(parts.exit_code, 0) << parts.err;
+  ASSERT_NO_FATAL_FAILURE(run_whole_and_blocks(d, "marginal"));
   const auto w = column(read_csv(d / "whole.csv"), 1), b = column(read_csv(d / "parts.csv"), 1);
   ASSERT_EQ(w.size(), 256u);
   ASSERT_EQ(b.size(), w.size());
@@ -101,12 +96,7 @@ TEST(SiftBlock, MarginalAgreesWithTheWholeSignalWithinOnePercent) {
 
 TEST(SiftBlock, DominantTrackAgreesWithTheWholeSignalWithinOnePercent) {
   TempDir d;
-  write_wav(d / "x.wav", recording());
-  const auto whole = run_sift(
-      {"dominant", d / "x.wav", "--block", "off", "--stop", "fixed:10", "-o", d / "whole.csv"});
-  ASSERT_EQ(whole.exit_code, 0) << whole.err;
-  const auto parts = run_sift(with({"dominant", d / "x.wav", "-o", d / "parts.csv"}, kBlocks));
-  ASSERT_EQ(parts.exit_code, 0) << parts.err;
+  ASSERT_NO_FATAL_FAILURE(run_whole_and_blocks(d, "dominant"));
   const Csv w = read_csv(d / "whole.csv"), b = read_csv(d / "parts.csv");
   ASSERT_EQ(b.rows.size(), w.rows.size());
   std::vector<double> dev;
@@ -124,7 +114,7 @@ TEST(SiftBlock, DominantTrackAgreesWithTheWholeSignalWithinOnePercent) {
 
 TEST(SiftBlock, NpyColumnReadInPiecesGivesTheWavResult) {
   TempDir d;
-  const auto x = recording();
+  const auto x = sift::test::recording(kN, kFs);
   write_wav(d / "x.wav", x);
   write_npy(d / "x.npy", x);
   const auto a = run_sift(with({"hht", d / "x.wav", "-o", d / "a.csv"}, kBlocks));
@@ -140,7 +130,7 @@ TEST(SiftBlock, NpyColumnReadInPiecesGivesTheWavResult) {
 
 TEST(SiftBlock, AutoLeavesShortSignalsWhole) {
   TempDir d;
-  write_wav(d / "x.wav", recording());
+  write_wav(d / "x.wav", sift::test::recording(kN, kFs));
   const auto a = run_sift({"marginal", d / "x.wav", "--stop", "fixed:10"});
   const auto b = run_sift({"marginal", d / "x.wav", "--stop", "fixed:10", "--block", "off"});
   ASSERT_EQ(a.exit_code, 0) << a.err;
@@ -150,7 +140,7 @@ TEST(SiftBlock, AutoLeavesShortSignalsWhole) {
 
 TEST(SiftBlock, RefusesWhatBlocksCannotDo) {
   TempDir d;
-  write_wav(d / "x.wav", recording());
+  write_wav(d / "x.wav", sift::test::recording(kN, kFs));
   const auto masks = run_sift({"marginal", d / "x.wav", "--block", "1", "--mask", "zc"});
   EXPECT_EQ(masks.exit_code, 2);
   EXPECT_THAT(masks.err, HasSubstr("--mask zc (each block would choose its own masks) is not done "

@@ -22,17 +22,6 @@ using ::testing::ThrowsMessage;
 
 constexpr double kFs = 20000.0;
 
-// A chirp 200 -> 2000 Hz, tones at 50 Hz (half amplitude) and 3500 Hz (0.3), and noise of
-// standard deviation 0.1: the recording of docs/performance.md ("Long recordings"), shorter.
-std::vector<double> recording(std::size_t n) {
-  std::vector<double> x = sift::test::linear_chirp(n, kFs, 200.0, 2000.0);
-  const auto low = sift::test::tone(n, kFs, 50.0, 0.5);
-  const auto high = sift::test::tone(n, kFs, 3500.0, 0.3);
-  const auto noise = sift::test::gaussian_noise(n, 7, 0.1);
-  for (std::size_t i = 0; i < n; ++i) x[i] += low[i] + high[i] + noise[i];
-  return x;
-}
-
 // Fixed siftings: a local stop rule, the same decision whatever span is decomposed.
 EmdOptions fixed_siftings() {
   EmdOptions o;
@@ -64,7 +53,7 @@ double median_relative_deviation(const RidgeTrack& a, const RidgeTrack& b) {
 }
 
 TEST(HilbertSpectrumBuilder, PiecesGiveTheWholeSpectrum) {
-  const std::vector<double> x = recording(10000);
+  const std::vector<double> x = sift::test::recording(10000, kFs);
   const Decomposition d = emd(x, fixed_siftings());
   const Instantaneous inst = instantaneous(d, {.sample_rate = kFs});
   for (const bool spread : {false, true}) {
@@ -86,7 +75,7 @@ TEST(HilbertSpectrumBuilder, PiecesGiveTheWholeSpectrum) {
 }
 
 TEST(HilbertSpectrumBuilder, RefusesTooManySamplesAndAnEarlyFinish) {
-  const std::vector<double> x = recording(2000);
+  const std::vector<double> x = sift::test::recording(2000, kFs);
   const Instantaneous inst = instantaneous(emd(x, fixed_siftings()), {.sample_rate = kFs});
   HilbertSpectrumBuilder b(1500, inst.imfs(), kFs, {});
   b.add(inst, 0, 1000);
@@ -117,18 +106,17 @@ TEST(Blockwise, OptionsAreValidated) {
 // figure is for 10^6 samples with the command's default blocks).
 TEST(Blockwise, MarginalAndDominantTrackAgreeWithTheWholeSignalWithinOnePercent) {
   const std::size_t n = std::size_t{1} << 17;
-  const std::vector<double> x = recording(n);
+  const std::vector<double> x = sift::test::recording(n, kFs);
   const InstantaneousOptions io{.sample_rate = kFs};
   HilbertSpectrumOptions so;
   so.decimation = 64;
   const HilbertSpectrum whole = hilbert_spectrum(instantaneous(emd(x, fixed_siftings()), io), so);
   std::size_t reads = 0, blocks = 0;
-  const BlockwiseOptions bo{.block = 16384,
-                            .overlap = 4096,
-                            .progress = [&](std::size_t done, std::size_t total) {
-                              blocks = done;
-                              EXPECT_EQ(total, 8u);
-                            }};
+  const BlockwiseOptions bo{
+      .block = 16384, .overlap = 4096, .progress = [&](std::size_t done, std::size_t total) {
+        blocks = done;
+        EXPECT_EQ(total, 8u);
+      }};
   const HilbertSpectrum parts = blockwise_hilbert_spectrum(
       n,
       [&](std::size_t first, std::span<double> out) {
@@ -150,7 +138,7 @@ TEST(Blockwise, MarginalAndDominantTrackAgreeWithTheWholeSignalWithinOnePercent)
 
 TEST(Blockwise, DecomposerGetsTheBlockPositionAndTheImfCount) {
   const std::size_t n = 5000;
-  const std::vector<double> x = recording(n);
+  const std::vector<double> x = sift::test::recording(n, kFs);
   std::vector<std::pair<std::size_t, std::size_t>> spans;
   const auto s = blockwise_hilbert_spectrum(
       n,

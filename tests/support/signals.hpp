@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// Test signals any suite may reuse: tones, linear chirps and seeded noise. The noise uses
-// std::mt19937_64 (fully specified by the standard) and its own Box-Muller transform, so the
+// Test signals any suite may reuse: tones, linear chirps, seeded noise and their mix. The noise
+// uses std::mt19937_64 (fully specified by the standard) and its own Box-Muller transform, so the
 // samples are the same with every standard library (std::normal_distribution is not).
 #pragma once
 
@@ -58,6 +58,18 @@ inline std::vector<double> gaussian_noise(std::size_t n, std::uint64_t seed, dou
     x[i] = r * std::cos(a);
     if (i + 1 < n) x[i + 1] = r * std::sin(a);
   }
+  return x;
+}
+
+/// The long recording of docs/performance.md ("Long recordings"), n samples of it at fs: a
+/// linear chirp 200 -> 2000 Hz over the n samples, tones at 50 Hz (amplitude 0.5) and 3500 Hz
+/// (0.3), Gaussian noise of standard deviation 0.1 (seed 7).
+inline std::vector<double> recording(std::size_t n, double fs) {
+  std::vector<double> x = linear_chirp(n, fs, 200.0, 2000.0);
+  const auto low = tone(n, fs, 50.0, 0.5);
+  const auto high = tone(n, fs, 3500.0, 0.3);
+  const auto noise = gaussian_noise(n, 7, 0.1);
+  for (std::size_t i = 0; i < n; ++i) x[i] += low[i] + high[i] + noise[i];
   return x;
 }
 

@@ -298,8 +298,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
     const auto [ch, rpm] = load(a);
     if (a.method == "hht") {
       // Refuses a forced --block: the order cut needs the shaft speed of every sample.
-      (void)sift::cli::block_plan(ch.samples.size(), ch.sample_rate, a.emd, a.spectrum,
-                                  "--orders");
+      (void)sift::cli::block_plan(ch.samples.size(), ch.sample_rate, a.emd, a.spectrum, "--orders");
       const auto r = sift::cli::run_hht(ch, a.emd, a.spectrum, g, rpm, dense);
       res = hht_track(r.spectrum, rpm, a, lo, hi, map);
     } else {
@@ -325,8 +324,7 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
                               : a.tracks        ? "Ridges"
                                                 : "Dominant frequency";
     sift::cli::write_plot(
-        {.title =
-             a.plot.title.empty() ? shown + " of " + name + " by " + a.method : a.plot.title,
+        {.title = a.plot.title.empty() ? shown + " of " + name + " by " + a.method : a.plot.title,
          .panels = {std::move(p)}},
         a.plot);
   }

@@ -108,11 +108,10 @@ std::size_t stored_sample_bytes(int format) {
   }
 }
 
-/// Everything after sf_open: shared by the file and the in-memory readers. `file_bytes` is
-/// the size of the file (or image), the bound on what it can hold.
-Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
-                   std::uint64_t file_bytes, const ReadOptions& opts) {
-  const std::string where = printable(path);
+/// The header's channels, rate and frames against what Sift handles, --fs and (for uncompressed
+/// samples) the file's size; Error otherwise.
+void check_header(const SF_INFO& info, const std::string& where, std::uint64_t file_bytes,
+                  const ReadOptions& opts) {
   if (info.channels <= 0 || info.samplerate <= 0) {
     throw Error(fmt::format("{}: header gives {} channels at {} Hz", where, info.channels,
                             info.samplerate));
@@ -127,10 +126,9 @@ Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
   if (channels > 4096) {
     throw Error(fmt::format("{}: {} channels is more than Sift handles", where, channels));
   }
-  // What the header claims, against what the file can hold and the memory limit, before any
-  // allocation. Uncompressed samples take a known number of bytes each; compressed ones
-  // (FLAC, Vorbis) have no useful bound, so only the memory limit applies to them and memory
-  // is reserved only as fast as samples are actually decoded.
+  // What the header claims against what the file can hold, before any allocation.
+  // Uncompressed samples take a known number of bytes each; compressed ones (FLAC, Vorbis) have
+  // no useful bound.
   const double samples = static_cast<double>(frames) * static_cast<double>(channels);
   const std::size_t stored = stored_sample_bytes(info.format);
   if (stored > 0 && samples * static_cast<double>(stored) > static_cast<double>(file_bytes)) {
@@ -140,6 +138,20 @@ Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
         where, frames, channels, channels == 1 ? "" : "s", samples * static_cast<double>(stored),
         file_bytes));
   }
+}
+
+/// Everything after sf_open: shared by the file and the in-memory readers. `file_bytes` is
+/// the size of the file (or image), the bound on what it can hold.
+Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
+                   std::uint64_t file_bytes, const ReadOptions& opts) {
+  const std::string where = printable(path);
+  check_header(info, where, file_bytes, opts);
+  const auto channels = static_cast<std::size_t>(info.channels);
+  const auto frames = static_cast<std::size_t>(info.frames);
+  // Only the memory limit bounds compressed samples (check_header), so memory is reserved only
+  // as fast as samples are actually decoded.
+  const double samples = static_cast<double>(frames) * static_cast<double>(channels);
+  const std::size_t stored = stored_sample_bytes(info.format);
   check_memory(8.0 * samples, where, "the samples are decoded as 8-byte numbers");
   Signal s;
   s.path = path;
@@ -276,10 +288,15 @@ void check_riff_chunks(ReadAt&& read_at, std::uint64_t size, const std::string& 
   }
 }
 
-}  // namespace
-
-Signal read_audio(const std::string& path, const ReadOptions& opts) {
-  const std::uint64_t size = check_readable(path);
+/// An audio file opened by libsndfile once its RIFF chunks have been checked.
+struct OpenedFile {
+  SndfilePtr file;
+  SF_INFO info{};
+  std::uint64_t size = 0;
+};
+OpenedFile open_file(const std::string& path) {
+  OpenedFile o;
+  o.size = check_readable(path);
   {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(fmt::format("{}: cannot open", printable(path)));
@@ -290,15 +307,21 @@ Signal read_audio(const std::string& path, const ReadOptions& opts) {
           in.read(reinterpret_cast<char*>(buf), static_cast<std::streamsize>(n));
           return in.gcount() == static_cast<std::streamsize>(n);
         },
-        size, path);
+        o.size, path);
   }
-  SF_INFO info{};
-  SndfilePtr file(sf_open(path.c_str(), SFM_READ, &info));
-  if (!file) {
+  o.file.reset(sf_open(path.c_str(), SFM_READ, &o.info));
+  if (!o.file) {
     throw Error(fmt::format("{}: not a readable audio file ({})", printable(path),
                             printable(sf_strerror(nullptr))));
   }
-  return read_opened(file.get(), info, path, size, opts);
+  return o;
+}
+
+}  // namespace
+
+Signal read_audio(const std::string& path, const ReadOptions& opts) {
+  OpenedFile o = open_file(path);
+  return read_opened(o.file.get(), o.info, path, o.size, opts);
 }
 
 Signal parse_audio(const std::string& bytes, const std::string& name, const ReadOptions& opts) {
@@ -327,48 +350,11 @@ namespace sift::io {
 ChannelReader::Opened open_audio_channel(const std::string& path, const ReadOptions& opts,
                                          const std::string& channel) {
   const std::string where = printable(path);
-  const std::uint64_t size = check_readable(path);
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(fmt::format("{}: cannot open", where));
-    check_riff_chunks(
-        [&](std::uint64_t off, unsigned char* buf, std::size_t n) {
-          in.clear();
-          in.seekg(static_cast<std::streamoff>(off));
-          in.read(reinterpret_cast<char*>(buf), static_cast<std::streamsize>(n));
-          return in.gcount() == static_cast<std::streamsize>(n);
-        },
-        size, path);
-  }
-  SF_INFO info{};
-  auto file = std::make_shared<SndfilePtr>(sf_open(path.c_str(), SFM_READ, &info));
-  if (!*file) {
-    throw Error(fmt::format("{}: not a readable audio file ({})", where,
-                            printable(sf_strerror(nullptr))));
-  }
-  if (info.channels <= 0 || info.samplerate <= 0) {
-    throw Error(fmt::format("{}: header gives {} channels at {} Hz", where, info.channels,
-                            info.samplerate));
-  }
-  if (info.frames <= 0) throw Error(fmt::format("{}: no audio frames", where));
-  if (opts.sample_rate && std::abs(*opts.sample_rate - info.samplerate) > 1e-9 * info.samplerate) {
-    throw Error(fmt::format("{}: --fs {} Hz disagrees with the file's {} Hz; drop --fs", where,
-                            *opts.sample_rate, info.samplerate));
-  }
+  auto opened = std::make_shared<OpenedFile>(open_file(path));
+  const SF_INFO& info = opened->info;
+  check_header(info, where, opened->size, opts);
   const auto channels = static_cast<std::size_t>(info.channels);
   const auto frames = static_cast<std::size_t>(info.frames);
-  if (channels > 4096) {
-    throw Error(fmt::format("{}: {} channels is more than Sift handles", where, channels));
-  }
-  const std::size_t stored = stored_sample_bytes(info.format);
-  const double samples = static_cast<double>(frames) * static_cast<double>(channels);
-  if (stored > 0 && samples * static_cast<double>(stored) > static_cast<double>(size)) {
-    throw Error(fmt::format(
-        "{}: the header claims {} frames of {} channel{} ({:.0f} bytes of samples), more than "
-        "the file's {} bytes hold; the file is truncated or its header is corrupt",
-        where, frames, channels, channels == 1 ? "" : "s", samples * static_cast<double>(stored),
-        size));
-  }
   Signal names;
   names.path = path;
   for (std::size_t c = 0; c < channels; ++c) {
@@ -379,11 +365,11 @@ ChannelReader::Opened open_audio_channel(const std::string& path, const ReadOpti
   o.name = names.channel_names[index];
   o.sample_rate = static_cast<double>(info.samplerate);
   o.frames = frames;
-  o.read = [file, channels, index, where](std::size_t first, std::span<double> out) {
-    SNDFILE* f = file->get();
+  o.read = [opened, channels, index, where](std::size_t first, std::span<double> out) {
+    SNDFILE* f = opened->file.get();
     if (sf_seek(f, static_cast<sf_count_t>(first), SEEK_SET) < 0) {
-      throw Error(fmt::format("{}: cannot seek to frame {}: {}", where, first,
-                              printable(sf_strerror(f))));
+      throw Error(
+          fmt::format("{}: cannot seek to frame {}: {}", where, first, printable(sf_strerror(f))));
     }
     constexpr std::size_t kPiece = std::size_t{1} << 16;
     std::vector<double> buf(std::min(out.size(), kPiece) * channels);
@@ -391,9 +377,10 @@ ChannelReader::Opened open_audio_channel(const std::string& path, const ReadOpti
       const std::size_t want = std::min(kPiece, out.size() - done);
       const sf_count_t got = sf_readf_double(f, buf.data(), static_cast<sf_count_t>(want));
       if (got != static_cast<sf_count_t>(want)) {
-        throw Error(fmt::format("{}: truncated: frame {} could not be read ({})", where,
-                                first + done + static_cast<std::size_t>(std::max<sf_count_t>(got, 0)),
-                                printable(sf_strerror(f))));
+        throw Error(
+            fmt::format("{}: truncated: frame {} could not be read ({})", where,
+                        first + done + static_cast<std::size_t>(std::max<sf_count_t>(got, 0)),
+                        printable(sf_strerror(f))));
       }
       for (std::size_t i = 0; i < want; ++i) out[done + i] = buf[i * channels + index];
       done += want;

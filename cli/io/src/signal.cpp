@@ -78,10 +78,9 @@ NpySide npy_side(const std::string& path, std::size_t cols) {
   if (const auto it = j->find("sample_rate"); it != j->end()) {
     const double v = it->is_number() ? it->get<double>() : 0.0;
     if (!(v > 0.0) || !std::isfinite(v)) {
-      throw Error(
-          fmt::format("{}.json: sample_rate: expected a positive number of Hz, got {}",
-                      printable(path),
-                      it->is_number() ? fmt::format("{}", v) : std::string(json_type_name(*it))));
+      throw Error(fmt::format(
+          "{}.json: sample_rate: expected a positive number of Hz, got {}", printable(path),
+          it->is_number() ? fmt::format("{}", v) : std::string(json_type_name(*it))));
     }
     side.rate = v;
   }
@@ -251,10 +250,10 @@ std::size_t channel_index(const Signal& s, const std::string& which) {
   const auto [ptr, ec] = std::from_chars(which.data(), which.data() + which.size(), k);
   if (ec == std::errc() && ptr == which.data() + which.size()) {
     if (k < 1 || k > count) {
-      throw Error(fmt::format(
-          "{}: --channel {} out of range: the file has {} channel{} "
-          "(1..{})",
-          where, which, count, count == 1 ? "" : "s", count));
+      throw Error(
+          fmt::format("{}: --channel {} out of range: the file has {} channel{} "
+                      "(1..{})",
+                      where, which, count, count == 1 ? "" : "s", count));
     }
     return k - 1;
   }
@@ -309,8 +308,7 @@ std::optional<ChannelReader::Opened> open_npy_channel(const std::string& path,
   Signal names;
   names.path = path;
   for (std::size_t c = 0; c < cols; ++c) {
-    names.channel_names.push_back(side.names.empty() ? fmt::format("col{}", c + 1)
-                                                     : side.names[c]);
+    names.channel_names.push_back(side.names.empty() ? fmt::format("col{}", c + 1) : side.names[c]);
   }
   const std::size_t index = channel_index(names, channel);
   ChannelReader::Opened o;
@@ -328,7 +326,9 @@ std::optional<ChannelReader::Opened> open_npy_channel(const std::string& path,
     for (std::size_t done = 0; done < out.size();) {
       const std::size_t want = std::min(kPiece, out.size() - done), row = first + done;
       // The element of (row, index) in the file's order.
-      const std::size_t at = strided ? row * cols + index : l.fortran_order ? index * rows + row : row;
+      const std::size_t at = strided           ? row * cols + index
+                             : l.fortran_order ? index * rows + row
+                                               : row;
       buf.resize(((want - 1) * stride + 1) * w);
       in->clear();
       in->seekg(static_cast<std::streamoff>(l.data_offset + at * w));
@@ -336,7 +336,8 @@ std::optional<ChannelReader::Opened> open_npy_channel(const std::string& path,
       if (in->gcount() != static_cast<std::streamsize>(buf.size())) {
         throw Error(fmt::format("{}: read failed at row {}", where, first + done));
       }
-      for (std::size_t i = 0; i < want; ++i) out[done + i] = npy_value(l, buf.data() + i * stride * w);
+      for (std::size_t i = 0; i < want; ++i)
+        out[done + i] = npy_value(l, buf.data() + i * stride * w);
       done += want;
     }
   };
@@ -350,15 +351,16 @@ ChannelReader::ChannelReader(const std::string& path, const ReadOptions& opts,
     : path_(path), allow_nonfinite_(opts.allow_nonfinite) {
   const std::string ext = extension_of(path);
   const bool text = ext == ".csv" || ext == ".txt" || ext == ".tsv";
-  if (!text && !(opts.sample_rate && !(*opts.sample_rate > 0.0 &&
-                                       std::isfinite(*opts.sample_rate)))) {
+  if (!text &&
+      !(opts.sample_rate && !(*opts.sample_rate > 0.0 && std::isfinite(*opts.sample_rate)))) {
     note_input(path);  // no output of this run may replace it
-    std::optional<Opened> o = ext == ".npy" ? open_npy_channel(path, opts, channel)
-                                            : std::optional(open_audio_channel(path, opts, channel));
+    std::optional<Opened> o = ext == ".npy"
+                                  ? open_npy_channel(path, opts, channel)
+                                  : std::optional(open_audio_channel(path, opts, channel));
     if (o) {
       if (!(o->sample_rate > 0.0) || !std::isfinite(o->sample_rate)) {
-        throw Error(fmt::format("{}: sample rate {} Hz is not positive", printable(path),
-                                o->sample_rate));
+        throw Error(
+            fmt::format("{}: sample rate {} Hz is not positive", printable(path), o->sample_rate));
       }
       name_ = std::move(o->name);
       sample_rate_ = o->sample_rate;

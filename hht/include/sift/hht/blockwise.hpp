@@ -50,10 +50,11 @@ using BlockDecomposer =
 /// BlockwiseOptions::imfs (or the automatic count). The instantaneous attributes of each block
 /// are taken from its extended IMFs; kEnd flags are set only near the signal's own ends, not at
 /// the block seams. Memory: O((block + 2 overlap) K) for the block, plus the spectrum.
-[[nodiscard]] HilbertSpectrum blockwise_hilbert_spectrum(
-    std::size_t n, const SampleSource& source, const BlockDecomposer& decompose,
-    const InstantaneousOptions& inst, const HilbertSpectrumOptions& spectrum,
-    const BlockwiseOptions& opts = {});
+[[nodiscard]] HilbertSpectrum blockwise_hilbert_spectrum(std::size_t n, const SampleSource& source,
+                                                         const BlockDecomposer& decompose,
+                                                         const InstantaneousOptions& inst,
+                                                         const HilbertSpectrumOptions& spectrum,
+                                                         const BlockwiseOptions& opts = {});
 
 /// The same with plain EMD (hht::emd with max_imfs = K) as the decomposer.
 [[nodiscard]] HilbertSpectrum blockwise_hilbert_spectrum(std::size_t n, const SampleSource& source,

@@ -138,10 +138,10 @@ class HilbertSpectrumBuilder {
 
   HilbertSpectrum s_;
   HilbertSpectrumOptions opts_;
-  std::vector<double> edges_;          // the grid's edges, for spread
-  std::size_t next_ = 0;               // samples added so far
-  std::vector<SpectrumEntry> block_;   // the entries of the step being filled
-  std::vector<std::ptrdiff_t> last_;   // per IMF: index in block_ of its latest entry, or -1
+  std::vector<double> edges_;         // the grid's edges, for spread
+  std::size_t next_ = 0;              // samples added so far
+  std::vector<SpectrumEntry> block_;  // the entries of the step being filled
+  std::vector<std::ptrdiff_t> last_;  // per IMF: index in block_ of its latest entry, or -1
 };
 
 /// Separable Gaussian smoothing for display, standard deviations in steps (rows) and bins
