@@ -518,6 +518,8 @@ SpectrumRun spectrum_run(const InputArgs& in, const EmdArgs& e, const SpectrumAr
   DecompositionInput input;
   if (s.block == "off" || wants_rpm(e)) {
     input = load_decomposition_input(in, e);
+    // Refuses a forced --block for order masks.
+    (void)block_plan(input.channel.samples.size(), input.channel.sample_rate, e, s);
   } else {
     io::ReadOptions ro;
     ro.sample_rate = in.sample_rate;

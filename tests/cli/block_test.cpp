@@ -145,6 +145,10 @@ TEST(SiftBlock, RefusesWhatBlocksCannotDo) {
   EXPECT_EQ(masks.exit_code, 2);
   EXPECT_THAT(masks.err, HasSubstr("--mask zc (each block would choose its own masks) is not done "
                                    "block-wise; give --block off"));
+  const auto orders = run_sift(
+      {"marginal", d / "x.wav", "--block", "1", "--mask", "orders:2", "--rpm-column", "1"});
+  EXPECT_EQ(orders.exit_code, 2);
+  EXPECT_THAT(orders.err, HasSubstr("order masks follow the run) is not done block-wise"));
   const auto imfs = run_sift({"marginal", d / "x.wav", "--block", "1", "--max-imfs", "15"});
   EXPECT_EQ(imfs.exit_code, 2);
   EXPECT_THAT(imfs.err, HasSubstr("--max-imfs 15: a block overlap of 16384 samples holds 14 IMFs"));
