@@ -56,9 +56,11 @@ TEST(HilbertSpectrumBuilder, PiecesGiveTheWholeSpectrum) {
   const std::vector<double> x = sift::test::recording(10000, kFs);
   const Decomposition d = emd(x, fixed_siftings());
   const Instantaneous inst = instantaneous(d, {.sample_rate = kFs});
-  for (const bool spread : {false, true}) {
+  // Steps cut by the pieces (64), and steps longer than a piece (2500).
+  for (const auto& [decimation, spread] :
+       {std::pair{64, false}, std::pair{64, true}, std::pair{2500, false}}) {
     HilbertSpectrumOptions o;
-    o.decimation = 64;  // steps cut by the pieces
+    o.decimation = static_cast<std::size_t>(decimation);
     o.spread = spread;
     const HilbertSpectrum whole = hilbert_spectrum(inst, o);
     HilbertSpectrumBuilder b(inst.samples(), inst.imfs(), kFs, o);
