@@ -13,7 +13,9 @@
 #include <memory>
 #include <string_view>
 #include <utility>
+#include <vector>
 
+#include "sift/io/channel_reader.hpp"
 #include "sift/io/error.hpp"
 #include "sift/io/limits.hpp"
 #include "sift/io/paths.hpp"
@@ -107,11 +109,10 @@ std::size_t stored_sample_bytes(int format) {
   }
 }
 
-/// Everything after sf_open: shared by the file and the in-memory readers. `file_bytes` is
-/// the size of the file (or image), the bound on what it can hold.
-Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
-                   std::uint64_t file_bytes, const ReadOptions& opts) {
-  const std::string where = printable(path);
+/// The header's channels, rate and frames against what Sift handles, --fs and (for uncompressed
+/// samples) the file's size; Error otherwise.
+void check_header(const SF_INFO& info, const std::string& where, std::uint64_t file_bytes,
+                  const ReadOptions& opts) {
   if (info.channels <= 0 || info.samplerate <= 0) {
     throw Error(fmt::format("{}: header gives {} channels at {} Hz", where, info.channels,
                             info.samplerate));
@@ -126,10 +127,9 @@ Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
   if (channels > 4096) {
     throw Error(fmt::format("{}: {} channels is more than Sift handles", where, channels));
   }
-  // What the header claims, against what the file can hold and the memory limit, before any
-  // allocation. Uncompressed samples take a known number of bytes each; compressed ones
-  // (FLAC, Vorbis) have no useful bound, so only the memory limit applies to them and memory
-  // is reserved only as fast as samples are actually decoded.
+  // What the header claims against what the file can hold, before any allocation.
+  // Uncompressed samples take a known number of bytes each; compressed ones (FLAC, Vorbis) have
+  // no useful bound.
   const double samples = static_cast<double>(frames) * static_cast<double>(channels);
   const std::size_t stored = stored_sample_bytes(info.format);
   if (stored > 0 && samples * static_cast<double>(stored) > static_cast<double>(file_bytes)) {
@@ -139,6 +139,20 @@ Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
         where, frames, channels, channels == 1 ? "" : "s", samples * static_cast<double>(stored),
         file_bytes));
   }
+}
+
+/// Everything after sf_open: shared by the file and the in-memory readers. `file_bytes` is
+/// the size of the file (or image), the bound on what it can hold.
+Signal read_opened(SNDFILE* file, const SF_INFO& info, const std::string& path,
+                   std::uint64_t file_bytes, const ReadOptions& opts) {
+  const std::string where = printable(path);
+  check_header(info, where, file_bytes, opts);
+  const auto channels = static_cast<std::size_t>(info.channels);
+  const auto frames = static_cast<std::size_t>(info.frames);
+  // Only the memory limit bounds compressed samples (check_header), so memory is reserved only
+  // as fast as samples are actually decoded.
+  const double samples = static_cast<double>(frames) * static_cast<double>(channels);
+  const std::size_t stored = stored_sample_bytes(info.format);
   check_memory(8.0 * samples, where, "the samples are decoded as 8-byte numbers");
   Signal s;
   s.path = path;
@@ -275,10 +289,15 @@ void check_riff_chunks(ReadAt&& read_at, std::uint64_t size, const std::string& 
   }
 }
 
-}  // namespace
-
-Signal read_audio(const std::string& path, const ReadOptions& opts) {
-  const std::uint64_t size = check_readable(path);
+/// An audio file opened by libsndfile once its RIFF chunks have been checked.
+struct OpenedFile {
+  SndfilePtr file;
+  SF_INFO info{};
+  std::uint64_t size = 0;
+};
+OpenedFile open_file(const std::string& path) {
+  OpenedFile o;
+  o.size = check_readable(path);
   {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(fmt::format("{}: cannot open", printable(path)));
@@ -289,15 +308,21 @@ Signal read_audio(const std::string& path, const ReadOptions& opts) {
           in.read(reinterpret_cast<char*>(buf), static_cast<std::streamsize>(n));
           return in.gcount() == static_cast<std::streamsize>(n);
         },
-        size, path);
+        o.size, path);
   }
-  SF_INFO info{};
-  SndfilePtr file(detail::sndfile().open(path.c_str(), SFM_READ, &info));
-  if (!file) {
+  o.file.reset(detail::sndfile().open(path.c_str(), SFM_READ, &o.info));
+  if (!o.file) {
     throw Error(fmt::format("{}: not a readable audio file ({})", printable(path),
                             printable(detail::sndfile().strerror(nullptr))));
   }
-  return read_opened(file.get(), info, path, size, opts);
+  return o;
+}
+
+}  // namespace
+
+Signal read_audio(const std::string& path, const ReadOptions& opts) {
+  OpenedFile o = open_file(path);
+  return read_opened(o.file.get(), o.info, path, o.size, opts);
 }
 
 Signal parse_audio(const std::string& bytes, const std::string& name, const ReadOptions& opts) {
@@ -317,6 +342,53 @@ Signal parse_audio(const std::string& bytes, const std::string& name, const Read
                             printable(detail::sndfile().strerror(nullptr))));
   }
   return read_opened(file.get(), info, name, bytes.size(), opts);
+}
+
+}  // namespace sift::io
+
+namespace sift::io {
+
+ChannelReader::Opened open_audio_channel(const std::string& path, const ReadOptions& opts,
+                                         const std::string& channel) {
+  const std::string where = printable(path);
+  auto opened = std::make_shared<OpenedFile>(open_file(path));
+  const SF_INFO& info = opened->info;
+  check_header(info, where, opened->size, opts);
+  const auto channels = static_cast<std::size_t>(info.channels);
+  const auto frames = static_cast<std::size_t>(info.frames);
+  Signal names;
+  names.path = path;
+  for (std::size_t c = 0; c < channels; ++c) {
+    names.channel_names.push_back(fmt::format("ch{}", c + 1));
+  }
+  const std::size_t index = channel_index(names, channel);
+  ChannelReader::Opened o;
+  o.name = names.channel_names[index];
+  o.sample_rate = static_cast<double>(info.samplerate);
+  o.frames = frames;
+  o.read = [opened, channels, index, where](std::size_t first, std::span<double> out) {
+    SNDFILE* f = opened->file.get();
+    if (detail::sndfile().seek(f, static_cast<sf_count_t>(first), SEEK_SET) < 0) {
+      throw Error(fmt::format("{}: cannot seek to frame {}: {}", where, first,
+                              printable(detail::sndfile().strerror(f))));
+    }
+    constexpr std::size_t kPiece = std::size_t{1} << 16;
+    std::vector<double> buf(std::min(out.size(), kPiece) * channels);
+    for (std::size_t done = 0; done < out.size();) {
+      const std::size_t want = std::min(kPiece, out.size() - done);
+      const sf_count_t got =
+          detail::sndfile().readf_double(f, buf.data(), static_cast<sf_count_t>(want));
+      if (got != static_cast<sf_count_t>(want)) {
+        throw Error(
+            fmt::format("{}: truncated: frame {} could not be read ({})", where,
+                        first + done + static_cast<std::size_t>(std::max<sf_count_t>(got, 0)),
+                        printable(detail::sndfile().strerror(f))));
+      }
+      for (std::size_t i = 0; i < want; ++i) out[done + i] = buf[i * channels + index];
+      done += want;
+    }
+  };
+  return o;
 }
 
 }  // namespace sift::io

@@ -33,6 +33,7 @@ SndfileApi load() {
   resolve(h, "sf_open_virtual", api.open_virtual);
   resolve(h, "sf_close", api.close);
   resolve(h, "sf_command", api.command);
+  resolve(h, "sf_seek", api.seek);
   resolve(h, "sf_readf_double", api.readf_double);
   resolve(h, "sf_writef_double", api.writef_double);
   resolve(h, "sf_error", api.error);

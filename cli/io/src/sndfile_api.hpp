@@ -14,6 +14,7 @@ struct SndfileApi {
   decltype(&::sf_open_virtual) open_virtual;
   decltype(&::sf_close) close;
   decltype(&::sf_command) command;
+  decltype(&::sf_seek) seek;
   decltype(&::sf_readf_double) readf_double;
   decltype(&::sf_writef_double) writef_double;
   decltype(&::sf_error) error;
