@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "big_buffer.hpp"
 #include "sift/hht/options.hpp"
 
 namespace sift::hht::detail {
@@ -12,7 +13,7 @@ namespace sift::hht::detail {
 /// Knots of one envelope. The extrema search writes the interior knots from index `front`;
 /// the boundary stage then adds knots in the room before and after them.
 struct KnotBuffer {
-  std::vector<double> t, v;
+  BigVector<double> t, v;
   std::size_t front = 0;  ///< where the interior knots start
   std::size_t first = 0;  ///< first knot after the boundary stage
   std::size_t count = 0;  ///< knots after the boundary stage

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "big_buffer.hpp"
 #include "common.hpp"
 #include "sift.hpp"
 
@@ -46,6 +47,9 @@ Decomposition emd(std::span<const double> x, const EmdOptions& opts) {
     detail::Workspace ws(n, opts);
     const std::size_t cap = detail::imf_cap(n, opts.max_imfs);
     imfs.resize(rows, static_cast<Eigen::Index>(std::min(cap, detail::auto_imf_count(n) + 2)));
+    // Untouched yet (Eigen does not initialise): its first-touch faults and the sifting's TLB
+    // misses on the IMF being sifted then come in 2 MiB pages (see big_buffer.hpp).
+    detail::advise_huge_pages(imfs.data(), static_cast<std::size_t>(imfs.size()) * sizeof(double));
     MatrixSink sink(imfs, n);
     stop = detail::decompose(x.data(), n, cap, opts, ws, sink, residual.data(), stats);
     // Dropping trailing columns of a column-major matrix is a realloc that shrinks in place.

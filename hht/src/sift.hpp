@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "big_buffer.hpp"
 #include "boundary.hpp"
 #include "extrema.hpp"
 #include "numpy_sum.hpp"
@@ -23,7 +24,7 @@ struct Workspace {
   Workspace(std::size_t n, const EmdOptions& opts);
   std::size_t n;
   ExtremaRule rule = ExtremaRule::sift;  ///< the convention's extrema and zero crossings
-  std::vector<double> h0;  ///< ping-pong buffer of the candidate IMF (the other is the output)
+  BigVector<double> h0;  ///< ping-pong buffer of the candidate IMF (the other is the output)
   /// Knots of the current candidate (pair `cur`) and of the next one (pair 1 - cur), which the
   /// fused pass writes while the current envelopes still read their knots.
   KnotBuffer upper[2], lower[2];

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "big_buffer.hpp"
 #include "sift/hht/options.hpp"
 
 namespace sift::hht::detail {
@@ -68,7 +69,7 @@ class PiecewiseCubic {
   std::size_t m_ = 0;
   bool newton_ = false;
   bool right_closed_ = false;
-  std::vector<double> b_, c_, d_;
+  BigVector<double> b_, c_, d_;
 };
 
 }  // namespace sift::hht::detail
