@@ -28,7 +28,8 @@ add_library(sift_app STATIC ${CMAKE_CURRENT_SOURCE_DIR}/app/args.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/app/command.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/app/option_groups.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/app/bench_util.cpp
-                            ${CMAKE_CURRENT_SOURCE_DIR}/app/interrupt.cpp)
+                            ${CMAKE_CURRENT_SOURCE_DIR}/app/interrupt.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/app/wisdom_cache.cpp)
 target_link_libraries(sift_app PUBLIC sift_study PRIVATE CLI11::CLI11)
 sift_target_warnings(sift_app)
 

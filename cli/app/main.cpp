@@ -16,6 +16,7 @@
 #include "app/command.hpp"
 #include "app/interrupt.hpp"
 #include "app/option_groups.hpp"
+#include "app/wisdom_cache.hpp"
 #include "pipeline/errors.hpp"
 #include "sift/io/quote.hpp"
 #include "sift/io/transaction.hpp"
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
     // The commands run inside the parse (as CLI11 callbacks); everything they write lands
     // when it returns, together, or not at all.
     sift::io::OutputTransaction outputs;
+    start_wisdom_cache();
     app.parse(argc, argv);
     outputs.commit();
   } catch (const CLI::ParseError& e) {
@@ -119,5 +121,6 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return fail(e.what(), kExitCompute);
   }
+  finish_wisdom_cache();  // after the transaction: the cache is not one of the run's outputs
   return kExitOk;
 }

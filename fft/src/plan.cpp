@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -51,8 +52,35 @@ struct FftwArray {
   T* p;
 };
 
-fftw_plan check_plan(fftw_plan p, const char* what) {
+/// What the planner has done in this process, and where its first wisdom comes from; guarded
+/// by the planner mutex.
+struct PlannerState {
+  std::function<std::string()> wisdom_source;
+  bool source_consulted = false;
+  PlannerCounts counts;
+};
+PlannerState& planner_state() {
+  static PlannerState state;
+  return state;
+}
+
+/// One FFTW plan, made by `make` (a call of an fftw_plan_* function with `flags`); throws if
+/// FFTW gives none. Requires the planner mutex. Before the process's first plan the wisdom
+/// source, if any, is consulted once.
+template <typename Make>
+fftw_plan make_plan(unsigned flags, const char* what, Make&& make) {
+  PlannerState& st = planner_state();
+  if (!st.source_consulted) {
+    st.source_consulted = true;
+    if (st.wisdom_source) {
+      const std::string wisdom = st.wisdom_source();
+      // Text that is not wisdom changes nothing (FFTW restores its table): plan afresh.
+      if (!wisdom.empty()) (void)fftw_import_wisdom_from_string(wisdom.c_str());
+    }
+  }
+  fftw_plan p = std::forward<Make>(make)();
   if (p == nullptr) throw std::runtime_error(std::string("fft: FFTW could not plan ") + what);
+  ++((flags & FFTW_MEASURE) != 0 ? st.counts.measure : st.counts.estimate);
   return p;
 }
 
@@ -118,7 +146,8 @@ struct RealPlan::Impl {
     const int len = checked_length(n, "fft::RealPlan");
     FftwArray<double> re(n);
     FftwArray<fftw_complex> sp(n / 2 + 1);
-    r2c = check_plan(fftw_plan_dft_r2c_1d(len, re.p, sp.p, flags), "a real forward transform");
+    r2c = make_plan(flags, "a real forward transform",
+                    [&] { return fftw_plan_dft_r2c_1d(len, re.p, sp.p, flags); });
   }
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
@@ -132,9 +161,9 @@ struct RealPlan::Impl {
       std::lock_guard lock(detail::planner_mutex());
       FftwArray<double> re(n);
       FftwArray<fftw_complex> sp(n / 2 + 1);
-      c2r = check_plan(
-          fftw_plan_dft_c2r_1d(static_cast<int>(n), sp.p, re.p, flags | FFTW_PRESERVE_INPUT),
-          "a real inverse transform");
+      c2r = make_plan(flags, "a real inverse transform", [&] {
+        return fftw_plan_dft_c2r_1d(static_cast<int>(n), sp.p, re.p, flags | FFTW_PRESERVE_INPUT);
+      });
     });
     return c2r;
   }
@@ -182,8 +211,10 @@ struct ComplexPlan::Impl {
     const int len = checked_length(n, "fft::ComplexPlan");
     FftwArray<fftw_complex> a(n), b(n);
     try {
-      fwd = check_plan(fftw_plan_dft_1d(len, a.p, b.p, FFTW_FORWARD, flags), "a complex forward");
-      inv = check_plan(fftw_plan_dft_1d(len, a.p, b.p, FFTW_BACKWARD, flags), "a complex inverse");
+      fwd = make_plan(flags, "a complex forward",
+                      [&] { return fftw_plan_dft_1d(len, a.p, b.p, FFTW_FORWARD, flags); });
+      inv = make_plan(flags, "a complex inverse",
+                      [&] { return fftw_plan_dft_1d(len, a.p, b.p, FFTW_BACKWARD, flags); });
     } catch (...) {
       release();
       throw;
@@ -206,9 +237,11 @@ struct ComplexPlan::Impl {
     const int len = static_cast<int>(n);
     FftwArray<fftw_complex> a(n);
     if (fwd_in == nullptr)  // a retry after a failed call_once keeps what was made
-      fwd_in = check_plan(fftw_plan_dft_1d(len, a.p, a.p, FFTW_FORWARD, flags), "in-place fwd");
+      fwd_in = make_plan(flags, "in-place fwd",
+                         [&] { return fftw_plan_dft_1d(len, a.p, a.p, FFTW_FORWARD, flags); });
     if (inv_in == nullptr)
-      inv_in = check_plan(fftw_plan_dft_1d(len, a.p, a.p, FFTW_BACKWARD, flags), "in-place inv");
+      inv_in = make_plan(flags, "in-place inv",
+                         [&] { return fftw_plan_dft_1d(len, a.p, a.p, FFTW_BACKWARD, flags); });
   }
   void run(bool forward, std::span<const cplx> in, std::span<cplx> out, const char* where) const {
     detail::require(in.data() == out.data() || !overlaps(in, out), where, "out",
@@ -315,6 +348,18 @@ bool import_wisdom(const std::string& wisdom) {
 void forget_wisdom() {
   std::lock_guard lock(detail::planner_mutex());
   fftw_forget_wisdom();
+}
+
+void set_wisdom_source(std::function<std::string()> source) {
+  std::lock_guard lock(detail::planner_mutex());
+  PlannerState& st = planner_state();
+  if (st.source_consulted) return;
+  st.wisdom_source = std::move(source);
+}
+
+PlannerCounts planner_counts() {
+  std::lock_guard lock(detail::planner_mutex());
+  return planner_state().counts;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -327,6 +327,70 @@ TEST(PlanWisdomTest, MeasuredPlanWisdomRoundTripsAsText) {
   for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(std::abs(a[k] - b[k]), 0.0, 1e-13);
 }
 
+// Estimate plans replayed from wisdom are the plans FFTW would estimate afresh, so their results
+// have the same bits (the CLI's wisdom cache relies on it); non-powers of two, where FFTW_ESTIMATE
+// has the most algorithms to choose from.
+TEST(PlanWisdomTest, EstimatePlansFromWisdomGiveTheSameBits) {
+  for (const std::size_t n : {10000U, 12345U, 65537U, 100000U}) {
+    const auto x = test::uniform_noise(n, 7);
+    std::vector<cplx> z(n), fresh(n / 2 + 1), fresh_c(n), again(n / 2 + 1), again_c(n);
+    for (std::size_t i = 0; i < n; ++i) z[i] = {x[i], x[n - 1 - i]};
+    forget_wisdom();
+    RealPlan(n).forward(x, fresh);
+    ComplexPlan(n).forward(z, fresh_c);
+    const std::string wisdom = export_wisdom();
+    forget_wisdom();
+    ASSERT_TRUE(import_wisdom(wisdom));
+    RealPlan(n).forward(x, again);
+    ComplexPlan(n).forward(z, again_c);
+    EXPECT_EQ(export_wisdom().size(), wisdom.size()) << n << ": nothing planned anew";
+    for (std::size_t k = 0; k < fresh.size(); ++k) {
+      ASSERT_EQ(fresh[k], again[k]) << "n " << n << " bin " << k;
+    }
+    for (std::size_t k = 0; k < n; ++k)
+      ASSERT_EQ(fresh_c[k], again_c[k]) << "n " << n << " bin " << k;
+  }
+}
+
+// A source set once the process has planned is never consulted (FFTW has its wisdom by then):
+// only checkable in a process that has planned nothing yet (ctest runs each test alone).
+TEST(PlanWisdomTest, ASourceSetAfterTheFirstPlanIsNeverConsulted) {
+  const PlannerCounts before = planner_counts();
+  if (before.estimate + before.measure != 0) GTEST_SKIP() << "this process has planned already";
+  // Wisdom for n = 777, learnt here and then forgotten; the source hands it back.
+  { const RealPlan learn(777); }
+  const std::string wisdom = export_wisdom();
+  forget_wisdom();
+  int calls = 0;
+  set_wisdom_source([&] {
+    ++calls;
+    return wisdom;
+  });
+  EXPECT_EQ(calls, 0) << "setting a source plans nothing";
+  const RealPlan a(777), b(778);
+  EXPECT_EQ(calls, 0) << "the process had planned before the source was set: never consulted";
+  EXPECT_GE(planner_counts().estimate, before.estimate + 3);
+  EXPECT_EQ(planner_counts().measure, 0U);
+}
+
+TEST(PlanWisdomTest, AFreshProcessImportsItsSourceBeforePlanning) {
+  if (planner_counts().estimate + planner_counts().measure != 0) GTEST_SKIP() << "planned already";
+  int calls = 0;
+  set_wisdom_source([&] {
+    ++calls;
+    return std::string("(fftw-3.3.10 fftw_wisdom this is not wisdom)");
+  });
+  const RealPlan a(1000), b(1001);  // damaged wisdom: ignored, plans are made afresh
+  EXPECT_EQ(calls, 1);
+  std::vector<cplx> out(501);
+  const auto x = test::uniform_noise(1000, 3);
+  a.forward(x, out);
+  std::vector<cplx> ref(501);
+  RealPlan(1000).forward(x, ref);
+  for (std::size_t k = 0; k < out.size(); ++k) ASSERT_EQ(out[k], ref[k]);
+  EXPECT_EQ(planner_counts().estimate, 3U);
+}
+
 TEST(PlanThreadTest, ConcurrentExecutionOfOnePlanGivesIdenticalResults) {
   const std::size_t n = 4096;
   const auto plan = cached_real_plan(n);

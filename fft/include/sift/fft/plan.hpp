@@ -5,6 +5,7 @@
 
 #include <complex>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -21,8 +22,10 @@ namespace sift::fft {
 enum class Scaling { none, backward, ortho };
 
 /// How hard FFTW searches for a fast algorithm when a plan is made.
-/// `estimate` (FFTW_ESTIMATE) plans in microseconds; `measure` (FFTW_MEASURE) times candidate
-/// algorithms (milliseconds to seconds per size) and records the result as wisdom.
+/// `estimate` (FFTW_ESTIMATE) plans from FFTW's cost model without running anything (still 4-12 ms
+/// per plan at 1e4-1e6 points, a fifth to an eighth of that from wisdom); `measure`
+/// (FFTW_MEASURE) times candidate algorithms (milliseconds to seconds per size) and records the
+/// result as wisdom.
 enum class Rigor { estimate, measure };
 
 /// "none", "backward", "ortho"; parse_scaling() is its inverse and throws std::invalid_argument
@@ -124,6 +127,21 @@ void clear_plan_cache();
 [[nodiscard]] bool import_wisdom(const std::string& wisdom);
 /// Forgets all accumulated wisdom (existing plans are unaffected).
 void forget_wisdom();
+
+/// Where the process's first wisdom comes from: `source` is called once, under the planner
+/// lock, just before the first FFTW plan is made (never if none is), and the wisdom text it
+/// returns is imported; "" or text that is not wisdom changes nothing. It must not call back
+/// into sift::fft. Ignored once the first plan has been made. The library still touches no
+/// files: the CLI's source reads its wisdom cache (docs/cli.md).
+void set_wisdom_source(std::function<std::string()> source);
+
+/// FFTW plans this process has made (every fftw_plan_* call, each direction and placement
+/// counted), by rigor.
+struct PlannerCounts {
+  std::size_t estimate = 0;
+  std::size_t measure = 0;
+};
+[[nodiscard]] PlannerCounts planner_counts();
 
 /// One-sided spectrum of real x with cached plans: n/2+1 bins, unscaled (Scaling::backward).
 [[nodiscard]] std::vector<std::complex<double>> rfft(std::span<const double> x);

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "app/wisdom_cache.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sift/fft/plan.hpp"
+#include "sift/io/atomic_file.hpp"
+
+namespace sift::cli {
+namespace {
+
+constexpr std::size_t kMaxWisdomBytes = std::size_t{4} << 20U;  // a few kB in practice
+
+/// What the source read, to tell at the end whether the planner learnt anything.
+struct CacheState {
+  std::mutex m;
+  std::string path;
+  std::string imported;
+};
+CacheState& state() {
+  static CacheState s;
+  return s;
+}
+
+std::string env(const char* name) {
+  const char* v = std::getenv(name);  // NOLINT(concurrency-mt-unsafe): read before threads start
+  return v != nullptr ? std::string(v) : std::string();
+}
+
+std::string read_small_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::string text;
+  text.resize(kMaxWisdomBytes + 1);
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  const auto got = static_cast<std::size_t>(in.gcount());
+  if (got > kMaxWisdomBytes) return {};  // not ours
+  text.resize(got);
+  return text;
+}
+
+/// The wisdom's entries as a sorted list: FFTW exports them in its hash table's order, which
+/// differs between runs that learnt the same things.
+std::vector<std::string> entries(const std::string& wisdom) {
+  std::vector<std::string> lines;
+  std::istringstream in(wisdom);
+  for (std::string line; std::getline(in, line);) lines.push_back(std::move(line));
+  std::sort(lines.begin(), lines.end());
+  return lines;
+}
+
+}  // namespace
+
+std::string wisdom_cache_path() {
+  const std::string explicit_path = env("SIFT_FFTW_WISDOM");
+  if (explicit_path == "off") return {};
+  if (!explicit_path.empty()) return explicit_path;
+  std::string base = env("XDG_CACHE_HOME");
+  if (base.empty()) {
+    const std::string home = env("HOME");
+    if (home.empty()) return {};
+    base = home + "/.cache";
+  }
+  std::array<char, 256> host{};
+  if (gethostname(host.data(), host.size() - 1) != 0) host[0] = '\0';
+  std::string h(host.data());
+  if (h.empty()) h = "host";
+  for (char& c : h) {
+    if (c == '/') c = '_';
+  }
+  return base + "/sift/fftw-wisdom-" + h;
+}
+
+void start_wisdom_cache() {
+  std::string path = wisdom_cache_path();
+  if (path.empty()) return;
+  {
+    CacheState& s = state();
+    const std::lock_guard lock(s.m);
+    s.path = path;
+  }
+  fft::set_wisdom_source([] {
+    CacheState& s = state();
+    const std::lock_guard lock(s.m);
+    s.imported = read_small_file(s.path);
+    return s.imported;
+  });
+}
+
+void finish_wisdom_cache() noexcept {
+  try {
+    CacheState& s = state();
+    const std::lock_guard lock(s.m);
+    if (s.path.empty()) return;
+    const fft::PlannerCounts counts = fft::planner_counts();
+    if (counts.estimate == 0 || counts.measure != 0) return;
+    const std::string wisdom = fft::export_wisdom();
+    if (entries(wisdom) == entries(s.imported)) return;
+    std::filesystem::create_directories(std::filesystem::path(s.path).parent_path());
+    io::AtomicFile f(s.path);
+    f.stream() << wisdom;
+    f.commit();
+  } catch (...) {  // NOLINT(bugprone-empty-catch): a cache that cannot be written is no error
+  }
+}
+
+}  // namespace sift::cli
