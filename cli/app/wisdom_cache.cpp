@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -39,14 +38,13 @@ std::string env(const char* name) {
 }
 
 std::string read_small_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) return {};
-  std::string text;
-  text.resize(kMaxWisdomBytes + 1);
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  const auto got = static_cast<std::size_t>(in.gcount());
-  if (got > kMaxWisdomBytes) return {};  // not ours
-  text.resize(got);
+  const std::streamoff size = in.tellg();
+  if (size <= 0 || static_cast<std::size_t>(size) > kMaxWisdomBytes) return {};  // not ours
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.seekg(0);
+  if (!in.read(text.data(), size)) return {};
   return text;
 }
 

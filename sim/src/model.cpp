@@ -45,7 +45,7 @@ void linear_forces(const double* __restrict k0, const double* __restrict c0,
 template <int... K>
 LinearForcesFn pick_linear_forces(Eigen::Index n, std::integer_sequence<int, K...> /*sizes*/) {
   LinearForcesFn fn = &linear_forces<0>;
-  ((n == K + 1 ? (fn = &linear_forces<K + 1>, true) : false) || ...);
+  static_cast<void>(((n == K + 1 ? (fn = &linear_forces<K + 1>, true) : false) || ...));
   return fn;
 }
 

@@ -9,12 +9,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 
 #include "csv.hpp"
+#include "npy.hpp"
 #include "run_sift.hpp"
 #include "signals.hpp"
 
@@ -196,6 +198,49 @@ TEST(SiftBenchStft, ReportsThroughputAndRatioToRawFftw) {
   EXPECT_EQ(j[1]["frame"], 1024);
   EXPECT_GT(j[1]["samples_per_s"].get<double>(), 0.0);
   EXPECT_GT(j[1]["ratio_to_fft"].get<double>(), 0.0);
+}
+
+}  // namespace
+
+namespace {
+
+// The NPY matrix (frames x bins, written from the magnitudes where they lie) holds the CSV's
+// cells (17 significant digits: the same doubles), for the whole spectrogram, in dB, and for a
+// band; and --complex's re/im pairs likewise.
+TEST(SiftStft, NpyCellsAreTheCsvCellsForEveryLayout) {
+  TempDir d;
+  const auto in = write_signal(d, "x.csv", sift::test::gaussian_noise(3000, 11));
+  const std::vector<std::vector<std::string>> variants = {
+      {}, {"--db"}, {"--fmin", "10", "--fmax", "30", "--scaling", "psd"}, {"--complex"}};
+  for (const auto& extra : variants) {
+    std::vector<std::string> npy = {"stft", in,      "--fs", "100", "--frame",
+                                    "128",  "--hop", "32",   "-o",  d / "z.npy"};
+    std::vector<std::string> csv = {"stft", in,      "--fs", "100", "--frame",
+                                    "128",  "--hop", "32",   "-o",  d / "z.csv"};
+    npy.insert(npy.end(), extra.begin(), extra.end());
+    csv.insert(csv.end(), extra.begin(), extra.end());
+    const auto rn = run_sift(npy);
+    ASSERT_EQ(rn.exit_code, 0) << rn.err;
+    const auto rc = run_sift(csv);
+    ASSERT_EQ(rc.exit_code, 0) << rc.err;
+    const auto m = sift::test::read_npy(d / "z.npy");
+    const Csv c = read_csv(d / "z.csv");
+    ASSERT_EQ(m.rows, c.rows.size());
+    ASSERT_EQ(m.cols + 1, c.header.size());  // the CSV's time column
+    for (std::size_t k = 0; k < m.rows; ++k)
+      for (std::size_t b = 0; b < m.cols; ++b)
+        ASSERT_EQ(m.at(k, b), c.rows[k][b + 1]) << "frame " << k << " column " << b;
+  }
+}
+
+TEST(SiftStft, AFrameShorterThanTheDefaultHopAsksForAHop) {
+  TempDir d;
+  const auto in = write_signal(d, "x.csv", sift::test::gaussian_noise(3000, 11));
+  const auto r = run_sift({"stft", in, "--fs", "100", "--frame", "128", "-o", d / "z.npy"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--frame 128 is shorter than the default hop of 256 samples: "
+                               "give --hop (e.g. --hop 32)"));
+  EXPECT_FALSE(std::filesystem::exists(d / "z.npy"));
 }
 
 }  // namespace

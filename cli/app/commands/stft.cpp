@@ -76,6 +76,10 @@ fft::StftOptions make_options(const Args& a, double fs) {
   if (const auto hop = sift::cli::resolve_hop(a.hop, o.frame_size, "--frame")) {
     o.hop_size = *hop;
     o.overlap = 0;
+  } else if (o.hop_size > o.frame_size) {
+    throw InputError(fmt::format(
+        "--frame {} is shorter than the default hop of {} samples: give --hop (e.g. --hop {})",
+        o.frame_size, o.hop_size, std::max<std::size_t>(1, o.frame_size / 4)));
   }
   if (a.nfft) o.nfft = *a.nfft;
   sift::cli::check_nfft(o.nfft, o.frame_size, "--frame");
@@ -130,44 +134,55 @@ void export_wisdom_file(const std::string& path) {
   f.commit();
 }
 
-/// The band's cells, frames x (bins * per_bin) row-major (the CSV rows): |Z| in the scaling
-/// (dB with --db), or re, im of each bin with --complex; and the band's magnitudes before dB
-/// for the picture.
+/// The band's cells, frames x (bins * per_bin) (the CSV rows): |Z| in the scaling (dB with
+/// --db), or re, im of each bin with --complex; and, for the picture, the band's magnitudes
+/// before dB (empty when nothing is drawn).
 struct BandCells {
   std::size_t first = 0, frames = 0, bins = 0, per_bin = 1;
-  std::vector<double> cells;
+  fft::RowMatrix<double> cells;
   fft::RowMatrix<double> linear;
 };
 
-BandCells band_cells(const fft::Spectrogram& z, const fft::StftOptions& opts,
-                     fft::SpectrumScaling scaling, const Args& a) {
+BandCells complex_cells(const fft::Spectrogram& z, const Args& a) {
   const auto [first, last] = band_bins(z.freqs, a.fmin, a.fmax.value_or(z.freqs.back()));
-  BandCells out{.first = first,
-                .frames = z.frames(),
-                .bins = last - first,
-                .per_bin = a.complex ? std::size_t{2} : std::size_t{1},
-                .cells = {},
-                .linear = {}};
+  BandCells out;
+  out.first = first;
+  out.frames = z.frames();
+  out.bins = last - first;
+  out.per_bin = 2;
   const std::size_t frames = out.frames, bins = out.bins;
-  out.cells.resize(frames * bins * out.per_bin);
-  if (a.complex) {
-    for (std::size_t k = 0; k < frames; ++k)
-      for (std::size_t b = 0; b < bins; ++b) {
-        const auto v = z.values(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(first + b));
-        out.cells[(k * bins + b) * 2] = v.real();
-        out.cells[(k * bins + b) * 2 + 1] = v.imag();
-      }
-    return out;
-  }
-  const fft::MagnitudeSpectrogram m = fft::magnitude(z, opts, scaling);
-  const bool amplitude = fft::is_amplitude(scaling);
-  out.linear =
-      m.values.middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(bins));
+  out.cells.resize(static_cast<Eigen::Index>(frames), static_cast<Eigen::Index>(2 * bins));
+  double* cell = out.cells.data();
   for (std::size_t k = 0; k < frames; ++k)
     for (std::size_t b = 0; b < bins; ++b) {
-      const double v = m.values(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(first + b));
-      out.cells[k * bins + b] = a.db ? to_db(v, amplitude) : v;
+      const auto v = z.values(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(first + b));
+      *cell++ = v.real();
+      *cell++ = v.imag();
     }
+  return out;
+}
+
+/// The cells of a magnitude spectrogram, taken over without a copy when they are the whole of
+/// it in its own unit (the default): the spectrogram is the result.
+BandCells magnitude_cells(fft::MagnitudeSpectrogram&& m, fft::SpectrumScaling scaling,
+                          const Args& a, bool picture) {
+  const auto [first, last] = band_bins(m.freqs, a.fmin, a.fmax.value_or(m.freqs.back()));
+  BandCells out;
+  out.first = first;
+  out.frames = static_cast<std::size_t>(m.values.rows());
+  out.bins = last - first;
+  const auto f = static_cast<Eigen::Index>(first), nb = static_cast<Eigen::Index>(out.bins);
+  const bool whole = first == 0 && nb == m.values.cols();
+  if (picture) out.linear = m.values.middleCols(f, nb);
+  if (whole && !a.db) {
+    out.cells = std::move(m.values);
+    return out;
+  }
+  const bool amplitude = fft::is_amplitude(scaling);
+  out.cells = m.values.middleCols(f, nb);
+  if (a.db) {
+    for (double& v : out.cells.reshaped()) v = to_db(v, amplitude);
+  }
   return out;
 }
 
@@ -209,12 +224,7 @@ void write_npy_result(const Args& a, const sift::io::Channel& ch, const fft::Stf
                       const BandCells& c, const std::vector<double>& times,
                       const std::vector<double>& freqs, const std::string& unit,
                       const sift::io::Provenance& prov) {
-  const std::size_t width = c.bins * c.per_bin;
-  Eigen::MatrixXd mat(static_cast<Eigen::Index>(c.frames), static_cast<Eigen::Index>(width));
-  for (std::size_t k = 0; k < c.frames; ++k)
-    for (std::size_t j = 0; j < width; ++j)
-      mat(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = c.cells[k * width + j];
-  sift::io::write_npy(a.output, mat, /*nan_is_missing=*/a.in.allow_nonfinite);
+  sift::io::write_npy(a.output, c.cells, /*nan_is_missing=*/a.in.allow_nonfinite);
   sift::io::write_json(
       a.output + ".json",
       {{"layout", a.complex ? "frames x (2 bins): re, im of each bin in turn" : "frames x bins"},
@@ -239,7 +249,8 @@ void write_csv_result(const Args& a, const BandCells& c, const std::vector<doubl
       const std::string f = fmt::format("{}", freqs[b]);
       t.names.push_back(a.complex ? (j == 0 ? "re_" : "im_") + f : f);
       std::vector<double> col(c.frames);
-      for (std::size_t k = 0; k < c.frames; ++k) col[k] = c.cells[(k * c.bins + b) * c.per_bin + j];
+      const double* cells = c.cells.data();
+      for (std::size_t k = 0; k < c.frames; ++k) col[k] = cells[(k * c.bins + b) * c.per_bin + j];
       t.columns.push_back(std::move(col));
     }
   t.nan_is_missing = a.in.allow_nonfinite;  // NaN samples, let through, give NaN cells
@@ -282,16 +293,29 @@ void run(const sift::cli::Command* cmd, const Args& a, const sift::cli::Globals&
       ch.samples.size(), opts, 5.0,
       fmt::format("--frame {} --hop {} --nfft {}", opts.frame_size, opts.hop(), opts.fft_size()));
 
-  const fft::Spectrogram z = fft::stft(ch.samples, opts);
+  // The complex STFT is kept only when it is the output (--complex): magnitudes are computed
+  // frame by frame, the same numbers as fft::magnitude(fft::stft(...)) without the complex
+  // matrix of twice their size.
+  std::vector<double> times, freqs_all;
+  BandCells c;
+  if (a.complex) {
+    const fft::Spectrogram z = fft::stft(ch.samples, opts);
+    times = z.times;
+    freqs_all = z.freqs;
+    if (z.frames() > 0) c = complex_cells(z, a);
+  } else {
+    fft::MagnitudeSpectrogram m = fft::spectrogram(ch.samples, opts, scaling);
+    times = std::move(m.times);
+    freqs_all = m.freqs;
+    if (m.values.rows() > 0) c = magnitude_cells(std::move(m), scaling, a, a.plot.wanted());
+  }
   export_wisdom_file(a.wisdom);
-  if (z.frames() == 0)
+  if (times.empty())
     throw InputError(fmt::format("{}: {} samples give no frame of {} (use --pad-end)", ch.path,
                                  ch.samples.size(), opts.frame_size));
-  const BandCells c = band_cells(z, opts, scaling, a);
 
-  const auto band_begin = z.freqs.begin() + static_cast<std::ptrdiff_t>(c.first);
+  const auto band_begin = freqs_all.begin() + static_cast<std::ptrdiff_t>(c.first);
   const std::vector<double> freqs(band_begin, band_begin + static_cast<std::ptrdiff_t>(c.bins));
-  std::vector<double> times = z.times;
   if (ch.start_time) {
     for (double& t : times) t += *ch.start_time;
   }

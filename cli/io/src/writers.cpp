@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -20,6 +21,20 @@
 namespace sift::io {
 namespace {
 
+/// Whether none of p[0..n) is ±Inf, nor NaN unless `nan_ok`. Branch-free so that it vectorises
+/// (a 1e6-sample STFT's 15 MB took 13 ms through Eigen's allFinite, 14 % of the command).
+bool all_allowed(const double* p, std::size_t n, bool nan_ok) noexcept {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kMax = std::numeric_limits<double>::max();
+  bool bad = false;
+  if (nan_ok) {
+    for (std::size_t i = 0; i < n; ++i) bad |= std::abs(p[i]) == kInf;
+  } else {
+    for (std::size_t i = 0; i < n; ++i) bad |= !(std::abs(p[i]) <= kMax);
+  }
+  return !bad;
+}
+
 void check_table(const TableView& t, const std::string& path) {
   if (t.names.size() != t.columns.size()) {
     throw std::logic_error(fmt::format("{}: table has {} names for {} columns", path,
@@ -30,6 +45,7 @@ void check_table(const TableView& t, const std::string& path) {
     if (c.size() != t.rows()) {
       throw std::logic_error(fmt::format("{}: table columns differ in length", path));
     }
+    if (all_allowed(c.data(), c.size(), t.nan_is_missing)) continue;
     const auto bad = std::find_if(c.begin(), c.end(), [&](double v) {
       return std::isinf(v) || (std::isnan(v) && !t.nan_is_missing);
     });
@@ -106,9 +122,12 @@ void write_npy_to(AtomicFile& f, const double* data, std::size_t rows, std::size
 
 }  // namespace
 
-void write_npy(const std::string& path, const Eigen::MatrixXd& m, bool nan_is_missing) {
-  const bool bad = nan_is_missing ? m.array().isInf().any() : !m.allFinite();
-  if (bad) {
+namespace {
+
+template <typename Matrix>
+void write_npy_matrix(const std::string& path, const Matrix& m, bool nan_is_missing,
+                      bool fortran_order) {
+  if (!all_allowed(m.data(), static_cast<std::size_t>(m.size()), nan_is_missing)) {
     throw std::runtime_error(fmt::format(
         "{}: the result holds non-finite numbers: the computation overflowed or failed; "
         "nothing was written",
@@ -116,8 +135,18 @@ void write_npy(const std::string& path, const Eigen::MatrixXd& m, bool nan_is_mi
   }
   AtomicFile f(path);
   write_npy_to(f, m.data(), static_cast<std::size_t>(m.rows()), static_cast<std::size_t>(m.cols()),
-               /*fortran_order=*/true);
+               fortran_order);
   f.commit();
+}
+
+}  // namespace
+
+void write_npy(const std::string& path, const Eigen::MatrixXd& m, bool nan_is_missing) {
+  write_npy_matrix(path, m, nan_is_missing, /*fortran_order=*/true);
+}
+
+void write_npy(const std::string& path, const RowMatrixXd& m, bool nan_is_missing) {
+  write_npy_matrix(path, m, nan_is_missing, /*fortran_order=*/false);
 }
 
 void write_npy_table(const std::string& path, const TableView& t, const Provenance& p,

@@ -34,6 +34,10 @@ void write_csv(const std::string& path, const TableView& t, const Provenance& p)
 /// and NaN unless `nan_is_missing`. Eigen matrices are column-major, so
 /// they are written with fortran_order True and no copy.
 void write_npy(const std::string& path, const Eigen::MatrixXd& m, bool nan_is_missing = false);
+/// The same for a row-major matrix (a spectrogram's frames x bins), written with fortran_order
+/// False and no copy.
+using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+void write_npy(const std::string& path, const RowMatrixXd& m, bool nan_is_missing = false);
 /// A Table as an NPY matrix (rows x columns) plus `<path>.json` holding the column names,
 /// the sample rate (when > 0) and the provenance. `read_npy` reads both back.
 /// The columns are written one after the other, straight from where they are (fortran_order
