@@ -380,8 +380,9 @@ hht::InstantaneousOptions instantaneous_options(const SpectrumArgs& a, double fs
   return o;
 }
 
-fft::RowMatrix<double> smoothed(const fft::RowMatrix<double>& map, const SmoothArgs& a) {
-  return a.wanted() ? hht::gaussian_smooth(map, a.time, a.freq) : map;
+fft::RowMatrix<double> smoothed(fft::RowMatrix<double> map, const SmoothArgs& a) {
+  if (!a.wanted()) return map;  // moved out: a map of the output's size is not copied
+  return hht::gaussian_smooth(map, a.time, a.freq);
 }
 
 hht::HilbertSpectrumOptions spectrum_options(const SpectrumArgs& a, std::size_t n) {

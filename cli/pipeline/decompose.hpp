@@ -140,9 +140,9 @@ struct SmoothArgs {
   double freq = 0.0;
   [[nodiscard]] bool wanted() const noexcept { return time > 0.0 || freq > 0.0; }
 };
-/// The map smoothed as `a` asks (a copy of it when nothing is asked).
-[[nodiscard]] fft::RowMatrix<double> smoothed(const fft::RowMatrix<double>& map,
-                                              const SmoothArgs& a);
+/// The map smoothed as `a` asks, or the map itself when nothing is asked (pass a temporary or
+/// std::move to avoid a copy).
+[[nodiscard]] fft::RowMatrix<double> smoothed(fft::RowMatrix<double> map, const SmoothArgs& a);
 /// The spectrum options for n samples (resolves the automatic decimation).
 [[nodiscard]] hht::HilbertSpectrumOptions spectrum_options(const SpectrumArgs& a, std::size_t n);
 
