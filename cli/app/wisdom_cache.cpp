@@ -37,7 +37,18 @@ std::string env(const char* name) {
   return v != nullptr ? std::string(v) : std::string();
 }
 
+/// Whether path is a regular file (following links), or does not exist when `or_absent`. Only
+/// such a cache is read or written: opening a FIFO would wait for its other end, and a device or
+/// a folder is not a cache.
+bool usable(const std::string& path, bool or_absent) noexcept {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (st.type() == std::filesystem::file_type::not_found) return or_absent;
+  return !ec && st.type() == std::filesystem::file_type::regular;
+}
+
 std::string read_small_file(const std::string& path) {
+  if (!usable(path, false)) return {};
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) return {};
   const std::streamoff size = in.tellg();
@@ -104,7 +115,7 @@ void finish_wisdom_cache() noexcept {
     const fft::PlannerCounts counts = fft::planner_counts();
     if (counts.estimate == 0 || counts.measure != 0) return;
     const std::string wisdom = fft::export_wisdom();
-    if (entries(wisdom) == entries(s.imported)) return;
+    if (entries(wisdom) == entries(s.imported) || !usable(s.path, true)) return;
     std::filesystem::create_directories(std::filesystem::path(s.path).parent_path());
     io::AtomicFile f(s.path);
     f.stream() << wisdom;

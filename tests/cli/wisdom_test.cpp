@@ -3,6 +3,7 @@
 // next run reads it and gives the same bytes, a damaged cache is ignored and replaced, "off"
 // writes nothing, and a run that plans nothing or fails leaves it alone.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -76,6 +77,20 @@ TEST(WisdomCache, ADamagedCacheIsIgnoredAndReplaced) {
   EXPECT_EQ(r.err.find("wisdom"), std::string::npos) << "a cache is not worth a message: " << r.err;
   EXPECT_EQ(slurp(d / "z.npy"), slurp(d / "ref.npy"));
   EXPECT_EQ(slurp(cache).find("garbage"), std::string::npos) << "replaced by real wisdom";
+}
+
+TEST(WisdomCache, AFifoOrAFolderAsTheCacheIsNeitherReadNorWritten) {
+  TempDir d;
+  const std::string in = write_tone(d);
+  const std::string fifo = d / "fifo";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& cache : {fifo, d.path().string()}) {
+    const WisdomEnv env(cache);
+    // Opening the FIFO would block until a writer came: the run would never end.
+    const auto r = run_sift({"stft", in, "--fs", "1000", "-o", d / "z.npy"});
+    EXPECT_EQ(r.exit_code, 0) << cache << ": " << r.err;
+  }
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
 }
 
 TEST(WisdomCache, OffWritesNothingAndRunsThatDoNotPlanOrFailLeaveItAlone) {
