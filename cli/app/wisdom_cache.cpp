@@ -109,15 +109,22 @@ void start_wisdom_cache() {
 
 void finish_wisdom_cache() noexcept {
   try {
-    CacheState& s = state();
-    const std::lock_guard lock(s.m);
-    if (s.path.empty()) return;
+    // Copied out, so that sift::fft's planner lock is never taken under this one (the source
+    // takes them the other way round).
+    std::string path, imported;
+    {
+      CacheState& s = state();
+      const std::lock_guard lock(s.m);
+      path = s.path;
+      imported = s.imported;
+    }
+    if (path.empty()) return;
     const fft::PlannerCounts counts = fft::planner_counts();
     if (counts.estimate == 0 || counts.measure != 0) return;
     const std::string wisdom = fft::export_wisdom();
-    if (entries(wisdom) == entries(s.imported) || !usable(s.path, true)) return;
-    std::filesystem::create_directories(std::filesystem::path(s.path).parent_path());
-    io::AtomicFile f(s.path);
+    if (entries(wisdom) == entries(imported) || !usable(path, true)) return;
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    io::AtomicFile f(path);
     f.stream() << wisdom;
     f.commit();
   } catch (...) {  // NOLINT(bugprone-empty-catch): a cache that cannot be written is no error
